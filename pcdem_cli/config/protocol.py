@@ -25,6 +25,33 @@ class DepositionConfig(StrictModel):
     )
 
 
+    overfill_factor: float = Field(
+        1.2,
+        ge=1.0,
+        le=2.0,
+        description=(
+            "pour this many times the particles of the mass balance, so the strike-off always "
+            "has an excess to remove even when the bed packs denser than loose_packing_fraction"
+        ),
+    )
+    settled_kinetic_ratio: Positive = Field(
+        1.0e-5,
+        description="settled when the kinetic energy per particle falls below this × m̄·g·d̄",
+    )
+    min_time_s: Positive = Field(0.2, description="simulated time before settling is checked")
+    max_time_s: Positive = Field(
+        3.0, description="simulated time limit; the run goes on, and says so, if not settled"
+    )
+    sampling_interval_s: Positive = Field(0.01, description="recording interval (simulated)")
+
+
+class StrikeOffConfig(StrictModel):
+    """The plate slides over the mould top, the excess and the funnel go (§6.1)."""
+
+    settle_min_time_s: Positive = Field(0.05, description="simulated settling time, at least")
+    settle_max_time_s: Positive = Field(1.0, description="simulated settling time, at most")
+
+
 class CompactionConfig(StrictModel):
     """The press test of §2.4."""
 
@@ -53,6 +80,7 @@ class CompactionConfig(StrictModel):
 
 class ProtocolConfig(StrictModel):
     deposition: DepositionConfig = DepositionConfig()
+    strike_off: StrikeOffConfig = StrikeOffConfig()
     compaction: CompactionConfig = CompactionConfig()
     specimens: PositiveInt = Field(
         1,

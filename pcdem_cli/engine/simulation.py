@@ -161,6 +161,23 @@ class Simulation:
         self.wall_force = self.wall_force[keep]
         self._rebuild(new_slot)
 
+    def set_skin(self, skin: float) -> None:
+        """Change the Verlet skin (fast flows want a wide one, slow ones a thin one)."""
+        self.skin = float(skin)
+        self._rebuild(np.arange(self.particles.n, dtype=np.int64))
+
+    def set_wall(self, k: int, wall) -> None:
+        """Replace wall slot k by ``wall`` (kind, row); its contacts start afresh."""
+        kind, row = wall
+        self.wall_kinds[k] = kind
+        self.walls[k] = row
+        self.wall_history[:, k, :] = 0.0
+        self.wall_force[:, k, :] = 0.0
+        self.reaction[k] = 0.0
+        p = self.particles
+        self.wall_near = near_walls(self.wall_kinds, self.walls, p.position, p.outer_radius,
+                                    self._reach() + self.skin)
+
     def contact_pairs(self) -> tuple[np.ndarray, np.ndarray]:
         """(owner, partner) slots of the particle-particle contacts with a live state."""
         live = self.history[:, 0] != 0.0

@@ -148,6 +148,18 @@ def cone_frustum(base_center, axis, bottom_radius, top_radius, height,
                           velocity, record)
 
 
+#: a retired wall's plane lies this far away: no particle can reach it
+_RETIRED_DISTANCE = 1.0e6
+
+
+def retired():
+    """A wall slot that nothing can touch (a wall removed from the scene, or not yet in it).
+
+    Walls keep their slots for a whole run, so removing the funnel at the strike-off or
+    bringing in the press plate changes values, never the shape of the compiled arrays."""
+    return PLANE, _row((0.0, 0.0, _RETIRED_DISTANCE), (0.0, 0.0, 1.0))
+
+
 #: wall constructors by name, for protocols that build walls from configs
 REGISTRY = {"plane": plane, "disk": disk, "cylinder": cylinder, "cone_frustum": cone_frustum}
 

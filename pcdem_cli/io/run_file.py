@@ -3,7 +3,8 @@
 Layout::
 
     /                      attrs: config_yaml, config_sha256, seed, versions_json, numerics_json,
-                                  pcdem_format, status ("running", "finished", "interrupted")
+                                  pcdem_format, status ("running", "finished", "interrupted",
+                                  "failed")
     /<stage>/series/<name> 1-D float64, one value per recorded sample (resizable)
     /<stage>/snapshots/<k> group per snapshot, attrs time_s; datasets positions_m (n, 3),
                            radii_m (n,), core_radii_m (n,), velocities_m_per_s (n, 3)
@@ -61,6 +62,11 @@ class RunFile:
             snap.create_dataset(name, data=np.asarray(values, dtype="f8"), compression="gzip")
         self.h5.flush()
 
+    def set_numerics(self, numerics: dict) -> None:
+        """Record the numerics actually used (known in full only at the end of the run)."""
+        self.h5.attrs["numerics_json"] = json.dumps(numerics)
+        self.h5.flush()
+
     def close(self, status: str) -> None:
         if self.h5.id.valid:
             self.h5.attrs["status"] = status
@@ -70,7 +76,10 @@ class RunFile:
         return self
 
     def __exit__(self, exc_type, exc, tb):
-        self.close("finished" if exc_type is None else "interrupted")
+        if exc_type is None:
+            self.close("finished")
+        else:  # Ctrl-C or a kill is an interruption; anything else stopped the run
+            self.close("interrupted" if issubclass(exc_type, KeyboardInterrupt) else "failed")
         return False
 
 

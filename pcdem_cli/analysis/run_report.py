@@ -1,0 +1,204 @@
+"""Plots, tables and report of a finished run folder (``pcdem run`` writes it, ``pcdem report``
+redraws it, optionally over a folder of measured curves).
+
+Reads only the run folder: ``specimens/seed_<s>/summary.json`` and ``run.h5`` of each specimen.
+Writes ``summary.json`` (headline figures over the specimens), ``curves.csv`` (mean, s.d., min,
+max and every specimen on one strain grid), ``validation.csv``/``.md``, the figures and
+``report.md``.
+"""
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ..io.run_file import read_provenance, read_series  # noqa: E402
+from ..protocols.specimen.run import STRAINS, press_test_from_dict, simulated_curve  # noqa: E402
+from .compaction_plot import plot_compaction  # noqa: E402
+from .envelope import Ensemble, ensemble  # noqa: E402
+from .press_curve import StressStrain  # noqa: E402
+from .tables import markdown, write_csv  # noqa: E402
+from .validation import validation_rows  # noqa: E402
+
+MPA = 1e6
+
+
+class RunFolder:
+    """The specimens of a run folder, in seed order."""
+
+    def __init__(self, out_dir: Path):
+        self.out_dir = Path(out_dir)
+        dirs = sorted((self.out_dir / "specimens").glob("seed_*"),
+                      key=lambda p: int(p.name.split("_")[1]))
+        self.dirs = [d for d in dirs if (d / "summary.json").is_file()]
+        if not self.dirs:
+            raise FileNotFoundError(f"{self.out_dir}: no finished specimen (specimens/seed_*/"
+                                    "summary.json); is this a pcdem run folder?")
+        self.summaries = [json.loads((d / "summary.json").read_text()) for d in self.dirs]
+        self.provenance = read_provenance(self.dirs[0] / "run.h5")
+        self.config = self.provenance["config"]
+        self.series = [read_series(d / "run.h5", "compaction") for d in self.dirs]
+        test = press_test_from_dict(self.config)
+        self.curves: list[StressStrain] = [simulated_curve(s, test) for s in self.series]
+
+
+def write_report(out_dir: Path, measured=None, measured_label: str = "") -> dict:
+    """Everything derived from the run folder; returns the run's summary.json content."""
+    run = RunFolder(out_dir)
+    usable = [c for c in run.curves if c.strain.size >= 2]
+    ens = ensemble(usable) if usable else None
+    meas = ensemble([m.curve for m in measured]) if measured else None
+    summary = run_summary(run, ens)
+    (run.out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    if ens is not None:
+        write_csv(run.out_dir / "curves.csv", curve_rows(ens, run))
+        title = f"{run.config['name']}: {len(usable)} simulated specimen(s)"
+        plot_compaction(run.out_dir / "stress_strain.png", title, meas,
+                        {f"pcdem {run.config['contact']['law']}": ens})
+    rows = validation_rows(run.config, run.summaries, ens)
+    write_csv(run.out_dir / "validation.csv", rows)
+    (run.out_dir / "validation.md").write_text(markdown(rows))
+    plot_state(run, run.out_dir / "specimen_state.png")
+    (run.out_dir / "report.md").write_text(report_text(run, summary, rows, meas, measured_label))
+    return summary
+
+
+def curve_rows(ens: Ensemble, run: RunFolder) -> list[dict]:
+    rows = []
+    per = [np.interp(ens.strain, c.strain, c.stress_Pa, left=np.nan, right=np.nan)
+           if c.strain.size >= 2 else np.full(ens.strain.size, np.nan) for c in run.curves]
+    for k, e in enumerate(ens.strain):
+        row = {"strain": e, "mean_MPa": ens.mean_Pa[k] / MPA, "std_MPa": ens.std_Pa[k] / MPA,
+               "min_MPa": ens.min_Pa[k] / MPA, "max_MPa": ens.max_Pa[k] / MPA,
+               "specimens": int(ens.count[k])}
+        for s, values in zip(run.summaries, per, strict=True):
+            row[f"seed_{s['seeds'][0]}_MPa"] = values[k] / MPA
+        rows.append(row)
+    return rows
+
+
+def run_summary(run: RunFolder, ens: Ensemble | None) -> dict:
+    s = run.summaries
+
+    def mean(key):
+        return float(np.mean([x[key] for x in s]))
+
+    def sd(key):
+        return float(np.std([x[key] for x in s], ddof=1)) if len(s) > 1 else 0.0
+
+    at_strain = {}
+    for e in STRAINS:
+        value = None
+        if ens is not None and ens.strain[-1] >= e:
+            value = float(np.interp(e, ens.strain, ens.mean_Pa) / MPA)
+        at_strain[f"{e:.2f}"] = value
+    reasons = sorted({x["stop_reason"] for x in s})
+    return {
+        "config": s[0]["config"],
+        "config_sha256": s[0]["config_sha256"],
+        "mix": s[0]["mix"],
+        "law": s[0]["law"],
+        "seeds": [x["seeds"][0] for x in s],
+        "n_particles": mean("n_particles"),
+        "specimen_mass_kg": mean("specimen_mass_kg"),
+        "specimen_mass_kg_sd": sd("specimen_mass_kg"),
+        "initial_porosity": mean("initial_porosity"),
+        "final_porosity": mean("final_porosity"),
+        "max_stress_MPa": mean("max_stress_MPa"),
+        "final_strain": mean("final_strain"),
+        "stop_reason": reasons[0] if len(reasons) == 1 else ", ".join(reasons),
+        "stress_at_strain": at_strain,
+        "numerics": s[0]["numerics"],
+        "wall_time_s": float(sum(x["wall_time_s"] for x in s)),
+        "specimens": [{k: x[k] for k in ("seeds", "n_particles", "specimen_mass_kg",
+                                         "initial_porosity", "final_porosity",
+                                         "max_stress_MPa", "final_strain", "stop_reason",
+                                         "stress_at_strain", "quasi_static", "wall_time_s")}
+                      for x in s],
+        "versions": s[0]["versions"],
+    }
+
+
+def plot_state(run: RunFolder, path: Path) -> None:
+    """Porosity, contacts by zone and the quasi-static measures against the plate travel."""
+    fig, axes = plt.subplots(1, 3, figsize=(12.0, 3.6), constrained_layout=True)
+    for k, (series, s) in enumerate(zip(run.series, run.summaries, strict=True)):
+        color, label = f"C{k}", f"seed {s['seeds'][0]}"
+        travel = (series["displacement_m"] - series["displacement_m"][0]) * 1e3
+        axes[0].plot(travel, series["porosity"], color=color, label=label)
+        for name, style in (("contacts_paste", "-"), ("contacts_core", "--"),
+                            ("contacts_wall", ":")):
+            axes[1].plot(travel, series[name], style, color=color,
+                         label=f"{name.split('_')[1]}" if k == 0 else None)
+        axes[2].semilogy(travel, series["inertial_number"], color=color,
+                         label="inertial number" if k == 0 else None)
+        axes[2].semilogy(travel, series["kinetic_to_work"], "--", color=color,
+                         label="kinetic energy / plate work" if k == 0 else None)
+    axes[0].set_ylabel("porosity below the plate")
+    axes[1].set_ylabel("contacts")
+    axes[2].set_ylabel("quasi-static measures")
+    for ax in axes:
+        ax.set_xlabel("plate travel (mm)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"{run.config['name']}: state of the specimen during the compaction")
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+def report_text(run: RunFolder, summary: dict, rows: list[dict], measured, label: str) -> str:
+    n = summary["numerics"]
+    lines = [
+        f"# {summary['mix']}: simulated compaction ({summary['law']} law)",
+        "",
+        f"Config `{summary['config']}` (sha256 `{summary['config_sha256'][:12]}`), seeds "
+        f"{summary['seeds']}, pcdem {summary['versions']['pcdem']}, numba "
+        f"{summary['versions']['numba']}.",
+        "",
+        "## Headline figures (mean over the specimens)",
+        "",
+        markdown([{
+            "particles": summary["n_particles"],
+            "mass (kg)": summary["specimen_mass_kg"],
+            "initial porosity": summary["initial_porosity"],
+            "final porosity": summary["final_porosity"],
+            "max stress (MPa)": summary["max_stress_MPa"],
+            "final strain": summary["final_strain"],
+            "stop": summary["stop_reason"],
+        }], {"particles": ".0f", "mass (kg)": ".3f", "initial porosity": ".3f",
+             "final porosity": ".3f", "max stress (MPa)": ".3f", "final strain": ".3f"}),
+        "Stress at strain (MPa, mean curve): " + ", ".join(
+            f"{k}: {'not reached' if v is None else f'{v:.4f}'}"
+            for k, v in summary["stress_at_strain"].items()) + ".",
+        "",
+        "![stress-strain](stress_strain.png)",
+        "",
+    ]
+    if measured is not None:
+        lines += [f"Grey: envelope of the measured specimens in `{label}`.", ""]
+    else:
+        lines += ["No measured curves given (`pcdem report RUN_DIR --measured DIR` adds their "
+                  "envelope).", ""]
+    lines += [
+        "## Validation against what the paper publishes",
+        "",
+        markdown(rows),
+        "## Numerics",
+        "",
+        f"Time step {n['dt_s']:.3g} s in the compaction (inertia scaled by "
+        f"{n['mass_scaling']:.3g}), {n['dt_settling_s']:.3g} s while settling (true masses); "
+        f"core stiffness {n['core_stiffness_N_per_m']:.3g} N/m "
+        f"({n['stiffness_scaling']:.2e} of the paper's); {n['steps']} steps, "
+        f"{summary['wall_time_s']:.0f} s of wall time over all specimens.",
+        "Largest inertial number after the pre-load: " + ", ".join(
+            f"{x['quasi_static']['inertial_number_max']:.2e}" for x in summary["specimens"]
+            if x["quasi_static"]["inertial_number_max"] is not None) + ".",
+        "",
+        "![specimen state](specimen_state.png)",
+        "",
+    ]
+    return "\n".join(lines)

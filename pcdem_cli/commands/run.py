@@ -1,0 +1,71 @@
+"""`pcdem run CONFIG`: deposition, strike-off and compaction of simulated specimens (§6.1)."""
+
+import json
+from pathlib import Path
+
+import numba
+import typer
+
+from ..analysis.run_report import write_report
+from ..config import load_config
+from ..engine.numerics import EngineHealthError
+from ..errors import UserError
+from ..protocols.specimen.convergence import check_convergence
+from ..protocols.specimen.ensemble import run_specimens
+from .report import read_measured_or_fail
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("run")
+    def run(
+        config: Path = typer.Argument(..., help="mix config file (YAML)"),
+        out: Path | None = typer.Option(None, "--out", help="output folder "
+                                        "(default results/<config name>)"),
+        seeds: int = typer.Option(1, "--seeds", min=1, max=100, help="specimens to simulate "
+                                  "(seeds numerics.seed, +1, ...); the paper averages 5 glass, "
+                                  "3 limestone"),
+        law: str | None = typer.Option(None, "--law", help="override contact.law "
+                                       "(burger, kelvin_voigt)"),
+        measured: Path | None = typer.Option(None, "--measured", help="folder of measured "
+                                             "curves (one CSV per specimen) to draw beside"),
+        threads: int | None = typer.Option(None, "--threads", min=1, help="Numba threads of "
+                                           "a single specimen (default: all cores)"),
+        convergence: bool = typer.Option(False, "--check-convergence", help="also rerun with "
+                                         "half the time step and half the inertia scaling and "
+                                         "report the change of the curve"),
+        quiet: bool = typer.Option(False, "--quiet", help="no progress display"),
+    ) -> None:
+        """Simulate specimens of a mix and compare their curve with the paper's test method."""
+        cfg = load_config(config)
+        if law is not None:
+            if law not in ("burger", "kelvin_voigt"):
+                raise UserError(f"--law {law!r}: allowed burger, kelvin_voigt")
+            cfg = cfg.model_copy(update={"contact": cfg.contact.model_copy(update={"law": law})})
+        out = out if out is not None else Path("results") / config.stem
+        meas = read_measured_or_fail(measured) if measured is not None else None
+        threads = threads or cfg.numerics.threads
+        if threads is not None:
+            numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+        first = cfg.numerics.seed
+        try:
+            run_specimens(cfg, list(range(first, first + seeds)), out, str(config),
+                          quiet=quiet)
+            summary = write_report(out, meas, str(measured) if measured else "")
+            if convergence:
+                check_convergence(cfg, out, str(config), quiet=quiet)
+        except EngineHealthError as err:
+            raise UserError([f"{config}: the run stopped: {line}" for line in err.lines]) from None
+        typer.echo(_human(summary, out))
+
+
+def _human(summary: dict, out: Path) -> str:
+    at = ", ".join(f"{k}: {'-' if v is None else f'{v:.3f}'}"
+                   for k, v in summary["stress_at_strain"].items())
+    return (f"{summary['mix']}: {len(summary['seeds'])} specimen(s), "
+            f"{summary['n_particles']:.0f} particles, {summary['specimen_mass_kg']:.3f} kg, "
+            f"porosity {summary['initial_porosity']:.3f} -> {summary['final_porosity']:.3f}, "
+            f"max stress {summary['max_stress_MPa']:.3f} MPa at strain "
+            f"{summary['final_strain']:.3f} (stop: {summary['stop_reason']}); "
+            f"stress at strain [MPa] {at}; {summary['wall_time_s']:.0f} s\n"
+            f"wrote {out}/summary.json, run.h5, curves.csv, report.md, stress_strain.png\n"
+            + json.dumps({"numerics": summary["numerics"]}))

@@ -1,0 +1,102 @@
+"""Compaction (§2.4, §6.1): the Ø95 mm plate descends at the press speed into the specimen.
+
+The plate starts just above the highest particle (the press's approach before first contact
+carries no load and is not simulated) and moves at the constant press speed. Every
+``sampling_interval_s`` (0.2 s, the press's acquisition) the plate's load and position are
+recorded with the state of the bed. Displacement is counted from the mould top (the struck-off
+specimen height H = 200 mm), as the press's transducer would after zeroing on the specimen.
+
+Stops: the load reaches ``stop_load_kN``; or the displacement after the pre-load reaches
+``stop_displacement_mm`` (the strain axis ends at stop/H); or, as a guard, the plate gets
+within one largest particle of the mould bottom ("plate floor").
+
+Quasi-static check, recorded per sample: the inertial number I = γ̇·d̄·sqrt(ρ·f/P), with the
+inertia scaling f and P the plate stress (at least the pre-load), and the ratio of the kinetic
+energy to the work done by the plate so far.
+"""
+
+import math
+
+import numpy as np
+
+from ...engine.walls import ORIGIN
+from . import observe
+from .numerics import mean_outer_diameter
+from .scene import COMPACTION_SKIN_FRACTION, PLATE, plate, skin
+from .stage import RunContext, StageClock, base_sample
+
+NAME = "compaction"
+
+
+def set_inertia_scaling(sim, factor: float) -> None:
+    p = sim.particles
+    p.mass_inertial[:] = p.mass_gravity * factor
+    p.moment_of_inertia[:] = 0.4 * p.mass_gravity * p.outer_radius**2 * factor
+
+
+def run(ctx: RunContext, pop) -> dict:
+    sim, cfg = ctx.sim, ctx.cfg
+    comp = cfg.protocol.compaction
+    stage_numerics = ctx.numerics.compaction
+    sim.damping = 0.0
+    sim.dt = stage_numerics.dt_s
+    set_inertia_scaling(sim, stage_numerics.mass_scaling)
+    sim.set_skin(skin(sim.particles, COMPACTION_SKIN_FRACTION))
+    height = cfg.geometry.mould.height_m
+    area = math.pi * cfg.geometry.mould.radius_m**2
+    z_start = observe.bed_height(sim)
+    sim.set_wall(PLATE, plate(cfg, z_start, comp.speed_m_per_s))
+    floor = 2.0 * float(sim.particles.outer_radius.max())
+    rate = comp.speed_m_per_s / height
+    d_mean, rho = mean_outer_diameter(pop), pop.coated_density
+
+    clock = StageClock()
+    progress = ctx.progress_for(NAME)
+    next_snapshot = cfg.numerics.output.snapshot_interval_s
+    work, z_prev, load_prev = 0.0, z_start, 0.0
+    preload_displacement = None
+    stop_reason = None
+    ctx.snapshot(NAME)
+    while stop_reason is None:
+        ctx.tick(clock, comp.sampling_interval_s)
+        z = float(sim.walls[PLATE, ORIGIN + 2])
+        load = float(sim.reaction[PLATE, 2])
+        work += 0.5 * (load + load_prev) * (z_prev - z)
+        z_prev, load_prev = z, load
+        displacement = height - z
+        stress = load / area
+        if preload_displacement is None and stress >= comp.preload_Pa:
+            preload_displacement = displacement
+        strain = ((displacement - preload_displacement) / height
+                  if preload_displacement is not None else 0.0)
+        sample = base_sample(sim, clock.time_s, ctx.time_s)
+        sample.update({
+            "plate_z_m": z,
+            "displacement_m": displacement,
+            "load_N": load,
+            "stress_Pa": stress,
+            "strain": strain,
+            "porosity": observe.porosity_below(sim, cfg.geometry.mould.radius_m, z),
+            "inertial_number": rate * d_mean * math.sqrt(
+                rho * stage_numerics.mass_scaling / max(stress, comp.preload_Pa)),
+            "kinetic_to_work": sample["kinetic_energy_J"] / work if work > 0.0 else np.nan,
+        })
+        ctx.record(NAME, sample)
+        if load >= comp.stop_load_N:
+            stop_reason = "load"
+        elif strain * height >= comp.stop_displacement_m:
+            stop_reason = "displacement"
+        elif z <= floor:
+            stop_reason = "plate floor"
+        if clock.time_s >= next_snapshot:
+            ctx.snapshot(NAME)
+            next_snapshot += cfg.numerics.output.snapshot_interval_s
+        if progress is not None:
+            done = max(load / comp.stop_load_N, strain * height / comp.stop_displacement_m)
+            progress.update(1.0 if stop_reason else min(done, 0.999), clock.steps,
+                            t_s=clock.time_s, strain=strain, stress_MPa=stress * 1e-6)
+    if progress is not None:
+        progress.done()
+    ctx.snapshot(NAME)
+    return {"stop_reason": stop_reason, "time_s": clock.time_s, "steps": clock.steps,
+            "plate_start_z_m": z_start, "preload_displacement_m": preload_displacement}

@@ -1,0 +1,124 @@
+"""Automatic numerics of a specimen run: core stiffness, inertia scaling and time step per stage.
+
+Orders of magnitude are in DESIGN.md ("Numerics"); the rules, each reported in the run's
+provenance:
+
+Core stiffness (Eq. 17's k_n,inner). The paper's 5.5e10 N/m would need ~1e-7 s steps. It only has
+to keep the cores from interpenetrating, so "auto" takes the smallest stiffness that keeps the
+core overlap at the largest expected contact force below ``max_core_overlap_fraction`` of the
+mean outer diameter d̄. The largest force is estimated as twice the mean contact force at the
+stop load, F ≈ σ_stop·d̄² (a packing of volume fraction φ and coordination Z carries a mean force
+σ·π·d̄²/(φ·Z) ≈ σ·d̄²; force chains carry about twice that). The same stiffness holds through the
+whole run, so no stage changes the forces of the contacts it inherits.
+
+Inertia scaling (compaction only). The compaction is quasi-static, so the inertial mass may be
+scaled by f (the weight keeps the true mass). "auto" takes the largest f that keeps the inertial
+number I = γ̇·d̄·sqrt(ρ·f/P) at the pre-load below ``max_inertial_number``, with γ̇ = v/H. The
+deposition and strike-off fall under gravity: scaling their inertia would slow the fall by
+sqrt(f) without saving a step (impact overlaps depend on the energy m·g·h only), so they keep
+the true masses.
+
+Time step. ``engine.numerics.stable_time_step`` from the stiffest contact (core or paste at full
+paste overlap), the smallest inertial mass and the explicit dashpots of the law, times the
+safety factor; or the fixed step of the config.
+"""
+
+import math
+from dataclasses import asdict, dataclass
+
+from ...config.mix import MixConfig
+from ...engine.numerics import stable_time_step
+from ...laws.geometry import paste_overlap_volume
+from ...mix.population import Population
+
+#: largest contact force / mean contact force in a loaded packing (force chains)
+FORCE_CHAIN_FACTOR = 2.0
+
+
+@dataclass(frozen=True)
+class StageNumerics:
+    dt_s: float
+    mass_scaling: float
+    spring_limit_s: float
+    viscous_limit_s: float
+
+
+@dataclass(frozen=True)
+class RunNumerics:
+    core_stiffness_N_per_m: float
+    core_stiffness_paper_N_per_m: float
+    stiffness_scaling: float  # used / paper
+    largest_contact_force_N: float  # the estimate behind the auto core stiffness
+    inertial_number_at_preload: float
+    settling: StageNumerics  # deposition and strike-off
+    compaction: StageNumerics
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def mean_outer_diameter(pop: Population) -> float:
+    """Number-weighted mean outer diameter of the poured particles, m."""
+    total = sum(c.count_fraction for c in pop.classes)
+    return sum(c.count_fraction * 2.0 * c.outer_radius_m for c in pop.classes) / total
+
+
+def choose_numerics(cfg: MixConfig, pop: Population) -> RunNumerics:
+    n = cfg.numerics
+    comp = cfg.protocol.compaction
+    d_mean = mean_outer_diameter(pop)
+    sigma_stop = comp.stop_load_N / (math.pi * cfg.geometry.mould.radius_m**2)
+    f_max = FORCE_CHAIN_FACTOR * sigma_stop * d_mean**2
+    k_paper = cfg.contact.core.stiffness_N_per_m
+    policy = n.core_stiffness.policy
+    if policy == "none":
+        k_core = k_paper
+    elif policy == "fixed":
+        k_core = n.core_stiffness.stiffness_N_per_m
+    else:
+        k_core = min(k_paper, f_max / (n.core_stiffness.max_core_overlap_fraction * d_mean))
+
+    rate = comp.speed_m_per_s / cfg.geometry.mould.height_m
+    rho = pop.coated_density
+    f = _mass_scaling(n.mass_scaling, rate, d_mean, rho, comp.preload_Pa)
+    inertial = rate * d_mean * math.sqrt(rho * f / comp.preload_Pa)
+
+    k_paste, eta = _paste_extremes(cfg, pop)
+    m_min = min(c.particle_mass_kg for c in pop.classes)
+    stages = [_stage(n.time_step, max(k_core, k_paste), m_min, s, eta) for s in (1.0, f)]
+    return RunNumerics(k_core, k_paper, k_core / k_paper, f_max, inertial, *stages)
+
+
+def _mass_scaling(policy_cfg, rate, d_mean, rho, preload_Pa) -> float:
+    if policy_cfg.policy == "none":
+        return 1.0
+    if policy_cfg.policy == "fixed":
+        return float(policy_cfg.factor)
+    i_unscaled = rate * d_mean * math.sqrt(rho / preload_Pa)
+    return max(1.0, (policy_cfg.max_inertial_number / i_unscaled) ** 2)
+
+
+def _stage(step_cfg, stiffness, mass_min, scaling, eta) -> StageNumerics:
+    bound = stable_time_step(stiffness, mass_min * scaling, step_cfg.safety_factor, eta)
+    dt = step_cfg.fixed_s if step_cfg.policy == "fixed" else bound.dt
+    return StageNumerics(float(dt), scaling, bound.spring_limit_s, bound.viscous_limit_s)
+
+
+def _paste_extremes(cfg: MixConfig, pop: Population) -> tuple[float, float]:
+    """(stiffest paste spring, strongest explicit dashpot) at full paste overlap of the
+    largest particles, particle-particle or particle-wall (the wall takes one cap)."""
+    c = max(pop.classes, key=lambda k: k.outer_radius_m)
+    r, t = c.core_radius_m, c.paste_thickness_m
+    volume = max(paste_overlap_volume(2.0 * t, r, t, r, t, False),
+                 paste_overlap_volume(t, r, t, 0.0, 0.0, True))
+    law, k = cfg.contact.law, cfg.contact.scaling_K
+    if law == "burger":
+        b = cfg.contact.burger
+        # the trapezoidal Burgers step is implicit: its tangent stiffness is below k_mn and
+        # it adds no explicit dashpot (laws/burgers_step.py)
+        return volume * k * max(b.maxwell_stiffness_base_N_per_m4,
+                                b.kelvin_stiffness_base_N_per_m4), 0.0
+    if law == "kelvin_voigt":
+        kv = cfg.contact.kelvin_voigt
+        return volume * k * kv.stiffness_base_N_per_m4, volume * k * kv.viscosity_base_N_s_per_m4
+    return cfg.contact.hooke.stiffness_N_per_m, 0.0

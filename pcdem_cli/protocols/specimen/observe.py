@@ -1,0 +1,71 @@
+"""What a specimen run records: the state of the bed in numbers a researcher reads.
+
+Porosity is that of the coated particles (core + paste) in the mould below a height h (the
+plate, or the mould top once struck off): 1 - V_solid(z < h) / (π R² h), with each sphere cut
+at h exactly and overlaps not discounted (they are a few per cent of the paste volume).
+Contacts are counted by zone from the geometry of the live contacts: "paste" while only the
+paste layers overlap (u ≤ t_i + t_j), "core" once the cores touch, "wall" for the walls.
+"""
+
+import numpy as np
+
+from ...engine.simulation import Simulation
+
+GRAVITY = 9.81
+
+
+def sphere_volume_below(zc, r, z_top):
+    """Volume of the spheres (centres zc, radii r) below the plane z = z_top."""
+    a = -r
+    b = np.clip(z_top - zc, -r, r)
+    return np.pi * (r * r * (b - a) - (b**3 - a**3) / 3.0)
+
+
+def porosity_below(sim: Simulation, radius: float, height: float) -> float:
+    p = sim.particles
+    solid = sphere_volume_below(p.position[:, 2], p.outer_radius, height).sum()
+    return float(1.0 - solid / (np.pi * radius**2 * height))
+
+
+def bed_height(sim: Simulation) -> float:
+    """Top of the bed: the highest point of any particle (m)."""
+    p = sim.particles
+    return float((p.position[:, 2] + p.outer_radius).max()) if p.n else 0.0
+
+
+def contact_counts(sim: Simulation) -> dict[str, float]:
+    p = sim.particles
+    owner, partner = sim.contact_pairs()
+    d = np.linalg.norm(p.position[partner] - p.position[owner], axis=1)
+    u = p.outer_radius[owner] + p.outer_radius[partner] - d
+    core = u > p.layer_thickness[owner] + p.layer_thickness[partner]
+    wall = int(np.count_nonzero(sim.wall_history[:, :, 0]))
+    n_pp = owner.size
+    return {
+        "contacts_paste": float(n_pp - np.count_nonzero(core)),
+        "contacts_core": float(np.count_nonzero(core)),
+        "contacts_wall": float(wall),
+        "coordination_number": 2.0 * n_pp / p.n if p.n else 0.0,
+    }
+
+
+def kinetic_ratio(sim: Simulation, kinetic_energy: float) -> float:
+    """Kinetic energy per particle over m·g·d of the mean particle (the settling criterion)."""
+    p = sim.particles
+    if p.n == 0:
+        return 0.0
+    scale = float(p.mass_gravity.mean() * GRAVITY * 2.0 * p.outer_radius.mean())
+    return kinetic_energy / (p.n * scale)
+
+
+def snapshot_arrays(sim: Simulation) -> dict[str, np.ndarray]:
+    """Particle arrays of a snapshot, in id order so snapshots line up particle by particle."""
+    p = sim.particles
+    order = np.argsort(p.ids)
+    return {
+        "ids": p.ids[order].astype(np.float64),
+        "positions_m": p.position[order],
+        "radii_m": p.outer_radius[order],
+        "core_radii_m": p.core_radius[order],
+        "velocities_m_per_s": p.velocity[order],
+    }

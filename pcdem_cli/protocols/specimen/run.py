@@ -1,0 +1,133 @@
+"""One specimen from config to outputs: place, deposit, strike off, compact, summarise.
+
+Writes into ``out_dir``: ``run.h5`` (series of every stage, snapshots, provenance; flushed per
+sample, so an interrupted run stays readable), one ``<stage>.xmf`` per stage for ParaView, and
+``summary.json``. Returns the summary.
+"""
+
+import dataclasses
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ...analysis.press_curve import PressTest, StressStrain, process_press_log, stress_at_strain
+from ...config.mix import MixConfig
+from ...io.run_file import RunFile, read_series
+from ...io.xdmf import write_xdmf
+from ...mix.population import Population, build_population
+from ...provenance import config_hash, versions
+from ..placement import place_population
+from . import compaction, deposition, strike_off
+from .numerics import choose_numerics
+from .scene import build_scene, build_simulation
+from .stage import RunContext
+
+STAGES = (deposition, strike_off, compaction)
+STRAINS = (0.05, 0.10, 0.15)  # where summary.json reports the stress
+
+
+def press_test(cfg: MixConfig) -> PressTest:
+    return press_test_from_dict(cfg.model_dump(mode="json"))
+
+
+def press_test_from_dict(config: dict) -> PressTest:
+    """The same test from a resolved config read back from a run file."""
+    g, comp = config["geometry"], config["protocol"]["compaction"]
+    return PressTest(mould_diameter_m=g["mould"]["diameter_mm"] * 1e-3,
+                     specimen_height_m=g["mould"]["height_mm"] * 1e-3,
+                     preload_Pa=comp["preload_MPa"] * 1e6, stop_load_N=comp["stop_load_kN"] * 1e3,
+                     stop_displacement_m=comp["stop_displacement_mm"] * 1e-3)
+
+
+def poured_population(cfg: MixConfig, pop: Population) -> Population:
+    """The population with every class's count scaled by the overfill factor."""
+    factor = cfg.protocol.deposition.overfill_factor
+    classes = tuple(dataclasses.replace(c, count_to_generate=int(round(c.count_to_generate
+                                                                         * factor)))
+                    for c in pop.classes)
+    return dataclasses.replace(pop, classes=classes)
+
+
+def simulated_curve(series: dict[str, np.ndarray], test: PressTest) -> StressStrain:
+    """The plate record processed as the press log of the test method (analysis.press_curve).
+
+    The record is cut at the pre-load first, so the displacement stop counts from there, as the
+    run's own stop criterion does."""
+    stress = series["load_N"] / test.area_m2
+    start = int(np.argmax(stress >= test.preload_Pa)) if np.any(stress >= test.preload_Pa) else 0
+    return process_press_log(series["displacement_m"][start:], series["load_N"][start:], test)
+
+
+def run_specimen(cfg: MixConfig, seed: int, out_dir: Path, config_path: str = "",
+                 progress=None) -> dict:
+    started = time.perf_counter()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    pop = build_population(cfg)
+    numerics = choose_numerics(cfg, pop)
+    placement = place_population(poured_population(cfg, pop), cfg.geometry,
+                                 np.random.default_rng(seed))
+    scene = build_scene(cfg, pop, placement)
+    sim = build_simulation(cfg, scene, numerics.core_stiffness_N_per_m, numerics.settling.dt_s)
+    h5_path = out_dir / "run.h5"
+    results = {}
+    with RunFile(h5_path, cfg, seed, numerics.as_dict()) as run_file:
+        ctx = RunContext(sim, cfg, numerics, run_file, progress)
+        for stage in STAGES:
+            results[stage.NAME] = (stage.run(ctx, pop) if stage is compaction
+                                   else stage.run(ctx))
+        run_file.set_numerics({**numerics.as_dict(), "engine": sim.numerics()})
+    for stage in STAGES:
+        write_xdmf(h5_path, stage.NAME, out_dir / f"{stage.NAME}.xmf")
+    series = read_series(h5_path, compaction.NAME)
+    summary = specimen_summary(cfg, seed, config_path, placement.positions_m.shape[0], numerics,
+                               results, series, sim, time.perf_counter() - started)
+    (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+    return summary
+
+
+def specimen_summary(cfg, seed, config_path, n_poured, numerics, results, series, sim,
+                     wall_time) -> dict:
+    curve = simulated_curve(series, press_test(cfg))
+    so, comp = results[strike_off.NAME], results[compaction.NAME]
+    loaded = series["stress_Pa"] >= cfg.protocol.compaction.preload_Pa
+    steps = sum(r["steps"] for r in results.values())
+    return {
+        "config": config_path,
+        "config_sha256": config_hash(cfg),
+        "mix": cfg.name,
+        "law": cfg.contact.law,
+        "seeds": [seed],
+        "n_particles_poured": n_poured,
+        "n_particles": so["n_particles"],
+        "specimen_mass_kg": so["specimen_mass_kg"],
+        "initial_porosity": so["initial_porosity"],
+        "final_porosity": float(series["porosity"][-1]),
+        "max_stress_MPa": float(series["stress_Pa"].max() * 1e-6),
+        "final_strain": float(series["strain"][-1]),
+        "stop_reason": comp["stop_reason"],
+        "stress_at_strain": {f"{e:.2f}": _mpa(stress_at_strain(curve, e)) for e in STRAINS},
+        "quasi_static": {
+            "inertial_number_max": float(series["inertial_number"][loaded].max())
+            if loaded.any() else None,
+            "kinetic_to_work_max": float(np.nanmax(series["kinetic_to_work"][loaded]))
+            if loaded.any() else None,
+        },
+        "numerics": {
+            "dt_s": numerics.compaction.dt_s,
+            "dt_settling_s": numerics.settling.dt_s,
+            "mass_scaling": numerics.compaction.mass_scaling,
+            "stiffness_scaling": numerics.stiffness_scaling,
+            "core_stiffness_N_per_m": numerics.core_stiffness_N_per_m,
+            "steps": steps,
+            "threads": sim.numerics()["threads"],
+        },
+        "stages": results,
+        "wall_time_s": wall_time,
+        "versions": versions(),
+    }
+
+
+def _mpa(value):
+    return None if value is None else value * 1e-6

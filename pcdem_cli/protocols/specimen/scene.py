@@ -1,0 +1,88 @@
+"""The simulated test set-up: particles from the mix's population, mould, funnel and plate.
+
+Coordinates: the mould axis is z, its bottom at z = 0, its top at z = H (200 mm). Wall slots are
+fixed for the whole run (the engine compiles nothing per wall): a wall that leaves the scene
+(the funnel at the strike-off) is replaced by ``walls.retired()``, and the plate waits, retired,
+until the compaction puts it in place.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...config.mix import MixConfig
+from ...engine import walls
+from ...engine.state import Particles, spheres
+from ...mix.population import Population
+from ..placement import Placement
+
+# Wall slots.
+BOTTOM, MOULD, FUNNEL, PLATE = 0, 1, 2, 3
+WALL_NAMES = ("bottom", "mould", "funnel", "plate")
+
+
+@dataclass(frozen=True)
+class Scene:
+    particles: Particles
+    walls: list  # (kind, row) per slot, in the order of WALL_NAMES
+    size_class: np.ndarray  # by particle id
+
+
+def build_scene(cfg: MixConfig, pop: Population, placement: Placement) -> Scene:
+    """Particles at rest at the placement, with true masses (stages set the inertia)."""
+    particles = spheres(
+        placement.positions_m,
+        placement.core_radius_m,
+        cfg.aggregate.density_kg_per_m3,
+        layer_thickness=placement.paste_thickness_m,
+        layer_density=pop.paste_density,
+    )
+    return Scene(particles, initial_walls(cfg), placement.size_class.copy())
+
+
+def initial_walls(cfg: MixConfig) -> list:
+    g = cfg.geometry
+    r, h = g.mould.radius_m, g.mould.height_m
+    up = (0.0, 0.0, 1.0)
+    return [
+        walls.disk((0.0, 0.0, 0.0), up, 2.0 * g.funnel.top_radius_m),
+        walls.cylinder((0.0, 0.0, 0.0), up, r, h),
+        walls.cone_frustum((0.0, 0.0, h), up, r, g.funnel.top_radius_m, g.funnel.height_m),
+        walls.retired(),
+    ]
+
+
+def plate(cfg: MixConfig, z: float, speed: float):
+    """The press plate at height z, moving down at ``speed`` (m/s), its reaction recorded."""
+    return walls.disk((0.0, 0.0, z), (0.0, 0.0, 1.0), cfg.geometry.plate.radius_m,
+                      velocity=(0.0, 0.0, -speed), record=True)
+
+
+#: Verlet skin as a fraction of the smallest outer diameter: wide while particles fall (a thin
+#: skin would rebuild the list every few dozen steps), thin while the press creeps
+SETTLING_SKIN_FRACTION = 0.5
+COMPACTION_SKIN_FRACTION = 0.1
+
+
+def skin(particles: Particles, fraction: float) -> float:
+    return fraction * 2.0 * float(particles.outer_radius.min())
+
+
+def law_params(cfg: MixConfig, core_stiffness: float) -> np.ndarray:
+    """The law's packed row with the core stiffness the run uses (numerics.choose_numerics)."""
+    from ...config.contact import CoreParams
+    from ...laws.registry import get_law
+
+    contact = cfg.contact.model_copy(update={"core": CoreParams(stiffness_N_per_m=core_stiffness)})
+    return get_law(contact.law).pack(contact)
+
+
+def build_simulation(cfg: MixConfig, scene: Scene, core_stiffness: float, dt: float):
+    from ...engine.numerics import HealthLimits
+    from ...engine.simulation import Simulation
+
+    p = scene.particles
+    return Simulation(p, scene.walls, law=cfg.contact.law,
+                      params=law_params(cfg, core_stiffness), dt=dt,
+                      skin=skin(p, SETTLING_SKIN_FRACTION),
+                      limits=HealthLimits(max_overlap_fraction=0.5))
