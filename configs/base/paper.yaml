@@ -6,7 +6,15 @@
 
 contact:
   law: burger
-  scaling_K: 1000                 # Table 3, K: Carbopol (Table 2) -> pervious-concrete paste, §6.2
+  # K scales Table 2 (Carbopol) to the pervious-concrete paste (§6.2); the paper calibrated it on
+  # the compaction of G0.22 and prints K = 1000 (Table 3). With Table 2's base coefficients read
+  # in SI (N/m^4 times V_u in m^3) K = 1000 leaves the paste forces at millinewtons: the layer
+  # does not hold the particles apart, the cores pack in contact and the G0.22 specimen weighs
+  # 2.79 kg at a porosity of 0.28 (measured: 2.02 +- 0.07 kg, about 50 %, §3.1) with no
+  # low-slope stretch. K = 1e5, re-calibrated on those published figures of G0.22 as the paper
+  # did, gives 1.97 kg, 0.49 and the paper's curve shape (docs/run.md). The printed value:
+  # configs/variants/G022_K1000.yaml.
+  scaling_K: 1.0e5
   burger:                         # Table 2, calibrated at 200 mm/min
     alpha: 0.0
     beta: 1.333

@@ -22,7 +22,7 @@ import numpy as np
 from ...engine.walls import ORIGIN
 from . import observe
 from .numerics import mean_outer_diameter
-from .scene import COMPACTION_SKIN_FRACTION, PLATE, plate, skin
+from .scene import COMPACTION_SKIN_FRACTION, PLATE, law_params, plate, skin
 from .stage import RunContext, StageClock, base_sample
 
 NAME = "compaction"
@@ -41,6 +41,7 @@ def run(ctx: RunContext, pop) -> dict:
     sim.damping = 0.0
     sim.dt = stage_numerics.dt_s
     set_inertia_scaling(sim, stage_numerics.mass_scaling)
+    sim.params[:] = law_params(cfg, ctx.numerics.core_stiffness_N_per_m)
     sim.set_skin(skin(sim.particles, COMPACTION_SKIN_FRACTION))
     height = cfg.geometry.mould.height_m
     area = math.pi * cfg.geometry.mould.radius_m**2

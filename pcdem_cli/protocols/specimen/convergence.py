@@ -19,12 +19,8 @@ import numpy as np
 
 from ...analysis.press_curve import stress_at_strain
 from ...analysis.tables import markdown, write_csv
-from ...mix.population import build_population
-from ..placement import place_population
 from . import compaction, deposition, strike_off
-from .numerics import choose_numerics
-from .run import STRAINS, poured_population, press_test, simulated_curve
-from .scene import build_scene, build_simulation
+from .run import STRAINS, prepare, press_test, simulated_curve
 from .stage import RunContext
 
 TOLERANCE = 0.05
@@ -61,13 +57,8 @@ def check_convergence(cfg, out_dir: Path, config_path: str, quiet: bool = False)
     from ...progress import Progress
 
     progress = None if quiet else (lambda stage: Progress(f"convergence {stage}"))
-    pop = build_population(cfg)
-    numerics = choose_numerics(cfg, pop)
     seed = cfg.numerics.seed
-    placement = place_population(poured_population(cfg, pop), cfg.geometry,
-                                 np.random.default_rng(seed))
-    sim = build_simulation(cfg, build_scene(cfg, pop, placement),
-                           numerics.core_stiffness_N_per_m, numerics.settling.dt_s)
+    pop, numerics, _, sim = prepare(cfg, seed)
     ctx = RunContext(sim, cfg, numerics, MemoryRecord(), progress)
     deposition.run(ctx)
     strike_off.run(ctx)

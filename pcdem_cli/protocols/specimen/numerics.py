@@ -9,7 +9,15 @@ core overlap at the largest expected contact force below ``max_core_overlap_frac
 mean outer diameter d̄. The largest force is estimated as twice the mean contact force at the
 stop load, F ≈ σ_stop·d̄² (a packing of volume fraction φ and coordination Z carries a mean force
 σ·π·d̄²/(φ·Z) ≈ σ·d̄²; force chains carry about twice that). The same stiffness holds through the
-whole run, so no stage changes the forces of the contacts it inherits.
+compaction. While the bed settles (deposition, strike-off) the forces are far smaller, and the
+core only has to stop what the paste layer does not: the core stiffness of the settling stages
+keeps the core overlap below the same fraction under (a) the weight of the poured column,
+F = 2·σ_col·d̄² with σ_col = ρ·φ_loose·g·h_fill, and (b) the impact of a particle of each class
+falling from the top of the pour onto the bed (whose top is at the fill height), less the
+energy its paste layer stores at full paste overlap, ∫ K·B_k,mn·V_u(u)·u du (the Maxwell
+spring is what resists an impact). The stiffer compaction value replaces it when the plate
+comes in; the inherited core overlaps are then a few micrometres, so the forces settle within a
+few steps.
 
 Inertia scaling (compaction only). The compaction is quasi-static, so the inertial mass may be
 scaled by f (the weight keeps the true mass). "auto" takes the largest f that keeps the inertial
@@ -33,6 +41,7 @@ from ...mix.population import Population
 
 #: largest contact force / mean contact force in a loaded packing (force chains)
 FORCE_CHAIN_FACTOR = 2.0
+GRAVITY = 9.81
 
 
 @dataclass(frozen=True)
@@ -46,6 +55,7 @@ class StageNumerics:
 @dataclass(frozen=True)
 class RunNumerics:
     core_stiffness_N_per_m: float
+    core_stiffness_settling_N_per_m: float
     core_stiffness_paper_N_per_m: float
     stiffness_scaling: float  # used / paper
     largest_contact_force_N: float  # the estimate behind the auto core stiffness
@@ -63,7 +73,9 @@ def mean_outer_diameter(pop: Population) -> float:
     return sum(c.count_fraction * 2.0 * c.outer_radius_m for c in pop.classes) / total
 
 
-def choose_numerics(cfg: MixConfig, pop: Population) -> RunNumerics:
+def choose_numerics(cfg: MixConfig, pop: Population,
+                    fall_height_m: float | None = None) -> RunNumerics:
+    """fall_height_m: height of the highest poured particle (default: mould + funnel)."""
     n = cfg.numerics
     comp = cfg.protocol.compaction
     d_mean = mean_outer_diameter(pop)
@@ -77,6 +89,10 @@ def choose_numerics(cfg: MixConfig, pop: Population) -> RunNumerics:
         k_core = n.core_stiffness.stiffness_N_per_m
     else:
         k_core = min(k_paper, f_max / (n.core_stiffness.max_core_overlap_fraction * d_mean))
+    if fall_height_m is None:
+        fall_height_m = cfg.geometry.mould.height_m + cfg.geometry.funnel.height_m
+    k_settle = k_core if policy != "auto" else min(
+        k_core, settling_core_stiffness(cfg, pop, d_mean, fall_height_m))
 
     rate = comp.speed_m_per_s / cfg.geometry.mould.height_m
     rho = pop.coated_density
@@ -85,8 +101,48 @@ def choose_numerics(cfg: MixConfig, pop: Population) -> RunNumerics:
 
     k_paste, eta = _paste_extremes(cfg, pop)
     m_min = min(c.particle_mass_kg for c in pop.classes)
-    stages = [_stage(n.time_step, max(k_core, k_paste), m_min, s, eta) for s in (1.0, f)]
-    return RunNumerics(k_core, k_paper, k_core / k_paper, f_max, inertial, *stages)
+    settling = _stage(n.time_step, max(k_settle, k_paste), m_min, 1.0, eta)
+    compaction = _stage(n.time_step, max(k_core, k_paste), m_min, f, eta)
+    return RunNumerics(k_core, k_settle, k_paper, k_core / k_paper, f_max, inertial, settling,
+                       compaction)
+
+
+def settling_core_stiffness(cfg: MixConfig, pop: Population, d_mean: float,
+                            fall_height_m: float) -> float:
+    """Core stiffness for the settling stages (module docstring: column weight and impact)."""
+    fraction = cfg.numerics.core_stiffness.max_core_overlap_fraction
+    dep = cfg.protocol.deposition
+    column = (pop.coated_density * dep.loose_packing_fraction * GRAVITY
+              * (cfg.geometry.mould.height_m + dep.fill_height_above_mould_mm * 1e-3))
+    k_static = FORCE_CHAIN_FACTOR * column * d_mean**2 / (fraction * d_mean)
+    k_impact = 0.0
+    bed_top = cfg.geometry.mould.height_m + dep.fill_height_above_mould_mm * 1e-3
+    drop = max(fall_height_m - bed_top, d_mean)
+    for c in pop.classes:
+        energy = c.particle_mass_kg * GRAVITY * drop
+        left = energy - paste_impact_energy(cfg, c.core_radius_m, c.paste_thickness_m)
+        if left > 0.0:
+            overlap = fraction * 2.0 * c.outer_radius_m
+            k_impact = max(k_impact, 2.0 * left / overlap**2)
+    return max(k_static, k_impact)
+
+
+def paste_impact_energy(cfg: MixConfig, r: float, t: float, n: int = 64) -> float:
+    """Energy the paste layer of one particle stores against a wall at full paste overlap as a
+    spring k(u) = K·B·V_u(u), B the stiffest base coefficient of the law (J, trapezoidal)."""
+    k_base = _paste_stiffness_base(cfg)
+    u = [t * (k + 0.5) / n for k in range(n)]
+    return sum(k_base * paste_overlap_volume(x, r, t, 0.0, 0.0, True) * x * t / n for x in u)
+
+
+def _paste_stiffness_base(cfg: MixConfig) -> float:
+    c = cfg.contact
+    if c.law == "burger":
+        return c.scaling_K * max(c.burger.maxwell_stiffness_base_N_per_m4,
+                                 c.burger.kelvin_stiffness_base_N_per_m4)
+    if c.law == "kelvin_voigt":
+        return c.scaling_K * c.kelvin_voigt.stiffness_base_N_per_m4
+    return 0.0
 
 
 def _mass_scaling(policy_cfg, rate, d_mean, rho, preload_Pa) -> float:
@@ -111,14 +167,11 @@ def _paste_extremes(cfg: MixConfig, pop: Population) -> tuple[float, float]:
     r, t = c.core_radius_m, c.paste_thickness_m
     volume = max(paste_overlap_volume(2.0 * t, r, t, r, t, False),
                  paste_overlap_volume(t, r, t, 0.0, 0.0, True))
-    law, k = cfg.contact.law, cfg.contact.scaling_K
-    if law == "burger":
-        b = cfg.contact.burger
-        # the trapezoidal Burgers step is implicit: its tangent stiffness is below k_mn and
-        # it adds no explicit dashpot (laws/burgers_step.py)
-        return volume * k * max(b.maxwell_stiffness_base_N_per_m4,
-                                b.kelvin_stiffness_base_N_per_m4), 0.0
-    if law == "kelvin_voigt":
-        kv = cfg.contact.kelvin_voigt
-        return volume * k * kv.stiffness_base_N_per_m4, volume * k * kv.viscosity_base_N_s_per_m4
-    return cfg.contact.hooke.stiffness_N_per_m, 0.0
+    law = cfg.contact.law
+    if law == "hooke":
+        return cfg.contact.hooke.stiffness_N_per_m, 0.0
+    # the trapezoidal Burgers step is implicit: its tangent stiffness is below k_mn and it
+    # adds no explicit dashpot (laws/burgers_step.py); the Kelvin-Voigt dashpot is explicit
+    eta = (volume * cfg.contact.scaling_K * cfg.contact.kelvin_voigt.viscosity_base_N_s_per_m4
+           if law == "kelvin_voigt" else 0.0)
+    return volume * _paste_stiffness_base(cfg), eta

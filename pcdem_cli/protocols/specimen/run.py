@@ -60,16 +60,23 @@ def simulated_curve(series: dict[str, np.ndarray], test: PressTest) -> StressStr
     return process_press_log(series["displacement_m"][start:], series["load_N"][start:], test)
 
 
+def prepare(cfg: MixConfig, seed: int):
+    """(population, numerics, placement, simulation) of a specimen ready to be poured."""
+    pop = build_population(cfg)
+    placement = place_population(poured_population(cfg, pop), cfg.geometry,
+                                 np.random.default_rng(seed))
+    numerics = choose_numerics(cfg, pop, float(placement.positions_m[:, 2].max()))
+    scene = build_scene(cfg, pop, placement)
+    sim = build_simulation(cfg, scene, numerics.core_stiffness_settling_N_per_m,
+                           numerics.settling.dt_s)
+    return pop, numerics, placement, sim
+
+
 def run_specimen(cfg: MixConfig, seed: int, out_dir: Path, config_path: str = "",
                  progress=None) -> dict:
     started = time.perf_counter()
     out_dir.mkdir(parents=True, exist_ok=True)
-    pop = build_population(cfg)
-    numerics = choose_numerics(cfg, pop)
-    placement = place_population(poured_population(cfg, pop), cfg.geometry,
-                                 np.random.default_rng(seed))
-    scene = build_scene(cfg, pop, placement)
-    sim = build_simulation(cfg, scene, numerics.core_stiffness_N_per_m, numerics.settling.dt_s)
+    pop, numerics, placement, sim = prepare(cfg, seed)
     h5_path = out_dir / "run.h5"
     results = {}
     with RunFile(h5_path, cfg, seed, numerics.as_dict()) as run_file:
@@ -120,6 +127,7 @@ def specimen_summary(cfg, seed, config_path, n_poured, numerics, results, series
             "mass_scaling": numerics.compaction.mass_scaling,
             "stiffness_scaling": numerics.stiffness_scaling,
             "core_stiffness_N_per_m": numerics.core_stiffness_N_per_m,
+            "core_stiffness_settling_N_per_m": numerics.core_stiffness_settling_N_per_m,
             "steps": steps,
             "threads": sim.numerics()["threads"],
         },
