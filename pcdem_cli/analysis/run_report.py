@@ -10,6 +10,7 @@ max and every specimen on one strain grid), ``validation.csv``/``.md``, the figu
 import json
 from pathlib import Path
 
+import h5py
 import matplotlib
 
 matplotlib.use("Agg")
@@ -44,21 +45,44 @@ class RunFolder:
         self.series = [read_series(d / "run.h5", "compaction") for d in self.dirs]
         test = press_test_from_dict(self.config)
         self.curves: list[StressStrain] = [simulated_curve(s, test) for s in self.series]
+        # the same specimens compacted with other laws (pcdem run --compare-law)
+        self.comparisons: dict[str, list[StressStrain]] = {}
+        for stage in _comparison_stages(self.dirs[0] / "run.h5"):
+            law = stage[len("compaction_"):]
+            self.comparisons[law] = [simulated_curve(read_series(d / "run.h5", stage), test)
+                                     for d in self.dirs]
+
+
+def _comparison_stages(path: Path) -> list[str]:
+    with h5py.File(path, "r") as h5:
+        return sorted(k for k in h5 if k.startswith("compaction_"))
+
+
+def _ensemble_or_none(curves: list[StressStrain]) -> Ensemble | None:
+    usable = [c for c in curves if c.strain.size >= 2]
+    return ensemble(usable) if usable else None
 
 
 def write_report(out_dir: Path, measured=None, measured_label: str = "") -> dict:
     """Everything derived from the run folder; returns the run's summary.json content."""
     run = RunFolder(out_dir)
-    usable = [c for c in run.curves if c.strain.size >= 2]
-    ens = ensemble(usable) if usable else None
+    ens = _ensemble_or_none(run.curves)
+    others = {law: _ensemble_or_none(c) for law, c in run.comparisons.items()}
     meas = ensemble([m.curve for m in measured]) if measured else None
     summary = run_summary(run, ens)
+    summary["comparisons"] = {law: _at_strains(e) for law, e in others.items()}
     (run.out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     if ens is not None:
-        write_csv(run.out_dir / "curves.csv", curve_rows(ens, run))
-        title = f"{run.config['name']}: {len(usable)} simulated specimen(s)"
-        plot_compaction(run.out_dir / "stress_strain.png", title, meas,
-                        {f"pcdem {run.config['contact']['law']}": ens})
+        write_csv(run.out_dir / "curves.csv", curve_rows(ens, run.curves, run.summaries))
+        for law, e in others.items():
+            if e is not None:
+                write_csv(run.out_dir / f"curves_{law}.csv",
+                          curve_rows(e, run.comparisons[law], run.summaries))
+        title = f"{run.config['name']}: {len(run.summaries)} simulated specimen(s)"
+        curves = {f"pcdem {run.config['contact']['law']}": ens}
+        curves.update({f"pcdem {law} (same specimens)": e for law, e in others.items()
+                       if e is not None})
+        plot_compaction(run.out_dir / "stress_strain.png", title, meas, curves)
     rows = validation_rows(run.config, run.summaries, ens)
     write_csv(run.out_dir / "validation.csv", rows)
     (run.out_dir / "validation.md").write_text(markdown(rows))
@@ -67,15 +91,15 @@ def write_report(out_dir: Path, measured=None, measured_label: str = "") -> dict
     return summary
 
 
-def curve_rows(ens: Ensemble, run: RunFolder) -> list[dict]:
+def curve_rows(ens: Ensemble, curves: list[StressStrain], summaries: list[dict]) -> list[dict]:
     rows = []
     per = [np.interp(ens.strain, c.strain, c.stress_Pa, left=np.nan, right=np.nan)
-           if c.strain.size >= 2 else np.full(ens.strain.size, np.nan) for c in run.curves]
+           if c.strain.size >= 2 else np.full(ens.strain.size, np.nan) for c in curves]
     for k, e in enumerate(ens.strain):
         row = {"strain": e, "mean_MPa": ens.mean_Pa[k] / MPA, "std_MPa": ens.std_Pa[k] / MPA,
                "min_MPa": ens.min_Pa[k] / MPA, "max_MPa": ens.max_Pa[k] / MPA,
                "specimens": int(ens.count[k])}
-        for s, values in zip(run.summaries, per, strict=True):
+        for s, values in zip(summaries, per, strict=True):
             row[f"seed_{s['seeds'][0]}_MPa"] = values[k] / MPA
         rows.append(row)
     return rows
@@ -90,12 +114,7 @@ def run_summary(run: RunFolder, ens: Ensemble | None) -> dict:
     def sd(key):
         return float(np.std([x[key] for x in s], ddof=1)) if len(s) > 1 else 0.0
 
-    at_strain = {}
-    for e in STRAINS:
-        value = None
-        if ens is not None and ens.strain[-1] >= e:
-            value = float(np.interp(e, ens.strain, ens.mean_Pa) / MPA)
-        at_strain[f"{e:.2f}"] = value
+    at_strain = _at_strains(ens)
     reasons = sorted({x["stop_reason"] for x in s})
     return {
         "config": s[0]["config"],
@@ -121,6 +140,17 @@ def run_summary(run: RunFolder, ens: Ensemble | None) -> dict:
                       for x in s],
         "versions": s[0]["versions"],
     }
+
+
+def _at_strains(ens: Ensemble | None) -> dict:
+    """Stress (MPa) of the mean curve at the summary's strains; None where not reached."""
+    out = {}
+    for e in STRAINS:
+        value = None
+        if ens is not None and ens.strain[-1] >= e:
+            value = float(np.interp(e, ens.strain, ens.mean_Pa) / MPA)
+        out[f"{e:.2f}"] = value
+    return out
 
 
 def plot_state(run: RunFolder, path: Path) -> None:
@@ -183,6 +213,10 @@ def report_text(run: RunFolder, summary: dict, rows: list[dict], measured, label
     else:
         lines += ["No measured curves given (`pcdem report RUN_DIR --measured DIR` adds their "
                   "envelope).", ""]
+    for law, values in summary.get("comparisons", {}).items():
+        lines += [f"Same struck-off specimens compacted with the {law} law, stress at strain "
+                  "(MPa): " + ", ".join(f"{k}: {'not reached' if v is None else f'{v:.4f}'}"
+                                         for k, v in values.items()) + ".", ""]
     lines += [
         "## Validation against what the paper publishes",
         "",

@@ -14,6 +14,9 @@ from ..protocols.specimen.convergence import check_convergence
 from ..protocols.specimen.ensemble import run_specimens
 from .report import read_measured_or_fail
 
+#: the laws with a paste layer (Hooke is the benchmark's law, it knows no paste)
+SPECIMEN_LAWS = ("burger", "kelvin_voigt")
+
 
 def register(app: typer.Typer) -> None:
     @app.command("run")
@@ -30,6 +33,9 @@ def register(app: typer.Typer) -> None:
                                              "curves (one CSV per specimen) to draw beside"),
         threads: int | None = typer.Option(None, "--threads", min=1, help="Numba threads of "
                                            "a single specimen (default: all cores)"),
+        compare_law: list[str] = typer.Option([], "--compare-law", help="also compact each "
+                                              "struck-off specimen with this law (e.g. "
+                                              "kelvin_voigt), for comparison; repeatable"),
         convergence: bool = typer.Option(False, "--check-convergence", help="also rerun with "
                                          "half the time step and half the inertia scaling and "
                                          "report the change of the curve"),
@@ -37,9 +43,11 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Simulate specimens of a mix and compare their curve with the paper's test method."""
         cfg = load_config(config)
+        for name in ([law] if law is not None else []) + compare_law:
+            if name not in SPECIMEN_LAWS:
+                raise UserError(f"--law/--compare-law {name!r}: allowed "
+                                f"{', '.join(SPECIMEN_LAWS)}")
         if law is not None:
-            if law not in ("burger", "kelvin_voigt"):
-                raise UserError(f"--law {law!r}: allowed burger, kelvin_voigt")
             cfg = cfg.model_copy(update={"contact": cfg.contact.model_copy(update={"law": law})})
         out = out if out is not None else Path("results") / config.stem
         meas = read_measured_or_fail(measured) if measured is not None else None
@@ -49,7 +57,7 @@ def register(app: typer.Typer) -> None:
         first = cfg.numerics.seed
         try:
             run_specimens(cfg, list(range(first, first + seeds)), out, str(config),
-                          quiet=quiet)
+                          quiet=quiet, compare_laws=tuple(compare_law))
             summary = write_report(out, meas, str(measured) if measured else "")
             if convergence:
                 check_convergence(cfg, out, str(config), quiet=quiet)

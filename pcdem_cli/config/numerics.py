@@ -23,7 +23,11 @@ class TimeStepConfig(StrictModel):
         "auto", description="auto: from the stiffest contact, smallest mass and dashpot limit"
     )
     safety_factor: float = Field(
-        0.2, gt=0.0, le=1.0, description="fraction of the stable step used"
+        0.2,
+        gt=0.0,
+        le=1.0,
+        description="fraction of the stable step of the stiffest pair on the lightest particle "
+        "(0.3 blows up the dense end of a G0.22 compaction: a particle has up to ~10 contacts)",
     )
     fixed_s: Positive | None = Field(None, description="the step when policy is 'fixed'")
 

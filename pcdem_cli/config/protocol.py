@@ -35,7 +35,7 @@ class DepositionConfig(StrictModel):
         ),
     )
     settled_kinetic_ratio: Positive = Field(
-        1.0e-5,
+        1.0e-4,
         description="settled when the kinetic energy per particle falls below this × m̄·g·d̄",
     )
     min_time_s: Positive = Field(0.2, description="simulated time before settling is checked")
@@ -49,7 +49,7 @@ class StrikeOffConfig(StrictModel):
     """The plate slides over the mould top, the excess and the funnel go (§6.1)."""
 
     settle_min_time_s: Positive = Field(0.05, description="simulated settling time, at least")
-    settle_max_time_s: Positive = Field(1.0, description="simulated settling time, at most")
+    settle_max_time_s: Positive = Field(0.3, description="simulated settling time, at most")
 
 
 class CompactionConfig(StrictModel):

@@ -161,6 +161,17 @@ class Simulation:
         self.wall_force = self.wall_force[keep]
         self._rebuild(new_slot)
 
+    def set_law(self, law: str, params) -> None:
+        """Switch to another compiled contact law; every contact restarts from a clean history
+        (the laws' history layouts differ), its force rebuilt from the geometry at once."""
+        self.law_name = law
+        self.law = contact.law_id(law)
+        self.n_history = len(contact.law_module(law).HISTORY)
+        self.params = np.ascontiguousarray(params, dtype=np.float64)
+        self.history = np.zeros((self.owner.size, self.n_history))
+        self.wall_history = np.zeros((self.particles.n, len(self.wall_kinds), self.n_history))
+        self._rebuild(np.arange(self.particles.n, dtype=np.int64))
+
     def set_skin(self, skin: float) -> None:
         """Change the Verlet skin (fast flows want a wide one, slow ones a thin one)."""
         self.skin = float(skin)

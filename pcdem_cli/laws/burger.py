@@ -117,13 +117,15 @@ def reach(t_i, t_j, params):
 
 @njit(cache=True)
 def _element_step(u_from, u_to, dt, r_i, t_i, r_j, t_j, wall, params, hist):
-    """Advance the Burgers element from u_from to u_to; coefficients at the mid-step V_u."""
+    """Advance the Burgers element from u_from to u_to; coefficients at the mid-step V_u.
+
+    Returns (force, V_u at mid-step)."""
     volume = paste_overlap_volume(0.5 * (u_from + u_to), r_i, t_i, r_j, t_j, wall)
     if volume <= 0.0:
         # No paste overlapped: the element is infinitely compliant and carries nothing.
         hist[F_ELEMENT] = 0.0
         hist[F_KELVIN] = 0.0
-        return 0.0
+        return 0.0, 0.0
     f, f_k = burgers_step(
         u_to - u_from,
         dt,
@@ -136,7 +138,7 @@ def _element_step(u_from, u_to, dt, r_i, t_i, r_j, t_j, wall, params, hist):
     )
     hist[F_ELEMENT] = f
     hist[F_KELVIN] = f_k
-    return f
+    return f, volume
 
 
 @njit(cache=True)
@@ -145,10 +147,13 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
 
     Within one step the overlap can cross several phase boundaries; each pass of the loop
     handles the segment from hist[U_PREV] (where the last phase left off) in one phase.
+    Returns (force, V_u of the last Burgers-element segment, or -1.0 if no segment ran), so
+    the tangential law reuses the volume instead of computing it again.
     """
+    volume = -1.0
     if hist[STATE] == 0.0:
         if u <= 0.0:
-            return 0.0
+            return 0.0, volume
         for k in range(FT_X):
             hist[k] = 0.0
         hist[STATE] = _LOAD  # a new contact starts at touching, u_prev = 0, unloaded element
@@ -163,7 +168,8 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
                 continue
             u_end = min(u, u_cmax)
             if u_end > u_from or u <= u_cmax:
-                f = _element_step(u_from, u_end, dt, r_i, t_i, r_j, t_j, wall, params, hist)
+                f, volume = _element_step(u_from, u_end, dt, r_i, t_i, r_j, t_j, wall, params,
+                                          hist)
                 hist[F_C_MAX] = max(hist[F_C_MAX], f)
             hist[U_PREV] = u_end
             if u > u_cmax:
@@ -171,11 +177,11 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
                 hist[F_C_MAX] = max(hist[F_C_MAX], hist[F_CORE])
                 hist[STATE] = _CORE
                 continue
-            return hist[F_ELEMENT]
+            return hist[F_ELEMENT], volume
         if phase == _CORE:
             if u >= u_cmax:
                 hist[U_PREV] = u
-                return hist[F_CORE] + params[K_INNER] * (u - u_cmax)
+                return hist[F_CORE] + params[K_INNER] * (u - u_cmax), volume
             hist[U_MAX] = u_cmax  # elastic back to u_c,max, then the paste unloading line
             hist[U_PREV] = u_cmax
             hist[STATE] = _UNLOAD
@@ -189,7 +195,7 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
                 continue
             if u > u_c:
                 hist[U_PREV] = u
-                return hist[F_ELEMENT] * (u - u_c) / (u_max - u_c)
+                return hist[F_ELEMENT] * (u - u_c) / (u_max - u_c), volume
             # Point C reached: the tensile stage starts with a fresh, unloaded element.
             hist[U_B] = u_c
             hist[U_PREV] = u_c
@@ -199,7 +205,7 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
             continue
         if phase == _TENSION:
             u_end = max(u, 0.0)
-            f = _element_step(u_from, u_end, dt, r_i, t_i, r_j, t_j, wall, params, hist)
+            f, volume = _element_step(u_from, u_end, dt, r_i, t_i, r_j, t_j, wall, params, hist)
             hist[U_PREV] = u_end
             f_t_max = -params[PSI] * hist[F_C_MAX]
             if f <= f_t_max:  # point D (Eq. 15)
@@ -218,34 +224,35 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
             if f > 0.0:
                 hist[F_C_MAX] = max(hist[F_C_MAX], f)
                 hist[STATE] = _LOAD
-            return f
+            return f, volume
         if phase == _STRICTION:
             u_beta = hist[U_B] * (STRICTION_REFERENCE - params[BETA]) / STRICTION_REFERENCE
             u_d = hist[U_D]
             if u <= u_beta or u_d <= u_beta:
                 hist[STATE] = 0.0
-                return 0.0
+                return 0.0, volume
             if u > u_d:  # approaching again: back onto the tensile element at D
                 hist[F_ELEMENT] = hist[F_D]
                 hist[U_PREV] = u_d
                 hist[STATE] = _TENSION
                 continue
             hist[U_PREV] = u
-            return hist[F_D] * (u - u_beta) / (u_d - u_beta)
+            return hist[F_D] * (u - u_beta) / (u_d - u_beta), volume
         break
-    return hist[F_ELEMENT]
+    return hist[F_ELEMENT], volume
 
 
 @njit(cache=True)
 def force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz, params, hist):
     """Contract entry point (see pcdem_cli.laws): normal state machine, then the tangential law."""
-    fn = normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist)
+    fn, volume = normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist)
     if hist[STATE] == 0.0:
         for k in range(hist.shape[0]):
             hist[k] = 0.0
         return 0.0, 0.0, 0.0, 0.0
     hist[FN] = fn
-    volume = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
+    if volume < 0.0:  # no element step this call (unloading, striction, cores)
+        volume = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
     fx, fy, fz = rotate_into_plane(hist[FT_X], hist[FT_Y], hist[FT_Z], nx, ny, nz)
     fx, fy, fz = bingham_hooke(
         fx,

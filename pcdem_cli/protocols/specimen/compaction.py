@@ -12,13 +12,16 @@ within one largest particle of the mould bottom ("plate floor").
 
 Quasi-static check, recorded per sample: the inertial number I = γ̇·d̄·sqrt(ρ·f/P), with the
 inertia scaling f and P the plate stress (at least the pre-load), and the ratio of the kinetic
-energy to the work done by the plate so far.
+energy to the work done by the plate so far. After the pre-load a kinetic energy above the
+plate's work (``BLOW_UP``) can only come from the integration: the run stops with
+``EngineHealthError`` naming the config field to change.
 """
 
 import math
 
 import numpy as np
 
+from ...engine.numerics import CORE_STIFFNESS_FIELD, SAFETY_FIELD, EngineHealthError
 from ...engine.walls import ORIGIN
 from . import observe
 from .numerics import mean_outer_diameter
@@ -28,13 +31,27 @@ from .stage import RunContext, StageClock, base_sample
 NAME = "compaction"
 
 
+#: kinetic energy above this fraction of the plate's work means the integration creates energy
+#: (a quasi-static compaction stays near 1e-2, see specimen_state.png)
+BLOW_UP = 1.0
+
+
+def energy_blow_up(sample: dict, dt: float) -> str:
+    return (f"energy blow-up in the compaction at strain {sample['strain']:.4f}: the kinetic "
+            f"energy is {sample['kinetic_to_work']:.3g} times the work done by the plate "
+            f"(quasi-static: ~1e-2); the time step {dt:.3g} s is too large for the contact "
+            f"network: lower {SAFETY_FIELD} (or {CORE_STIFFNESS_FIELD}."
+            "max_core_overlap_fraction up, which softens the cores)")
+
+
 def set_inertia_scaling(sim, factor: float) -> None:
     p = sim.particles
     p.mass_inertial[:] = p.mass_gravity * factor
     p.moment_of_inertia[:] = 0.4 * p.mass_gravity * p.outer_radius**2 * factor
 
 
-def run(ctx: RunContext, pop) -> dict:
+def run(ctx: RunContext, pop, name: str = NAME) -> dict:
+    """Compact the specimen of ``ctx``; ``name`` is the stage's name in the record."""
     sim, cfg = ctx.sim, ctx.cfg
     comp = cfg.protocol.compaction
     stage_numerics = ctx.numerics.compaction
@@ -52,12 +69,12 @@ def run(ctx: RunContext, pop) -> dict:
     d_mean, rho = mean_outer_diameter(pop), pop.coated_density
 
     clock = StageClock()
-    progress = ctx.progress_for(NAME)
+    progress = ctx.progress_for(name)
     next_snapshot = cfg.numerics.output.snapshot_interval_s
     work, z_prev, load_prev = 0.0, z_start, 0.0
     preload_displacement = None
     stop_reason = None
-    ctx.snapshot(NAME)
+    ctx.snapshot(name)
     while stop_reason is None:
         ctx.tick(clock, comp.sampling_interval_s)
         z = float(sim.walls[PLATE, ORIGIN + 2])
@@ -82,7 +99,9 @@ def run(ctx: RunContext, pop) -> dict:
                 rho * stage_numerics.mass_scaling / max(stress, comp.preload_Pa)),
             "kinetic_to_work": sample["kinetic_energy_J"] / work if work > 0.0 else np.nan,
         })
-        ctx.record(NAME, sample)
+        ctx.record(name, sample)
+        if preload_displacement is not None and sample["kinetic_to_work"] > BLOW_UP:
+            raise EngineHealthError([energy_blow_up(sample, sim.dt)])
         if load >= comp.stop_load_N:
             stop_reason = "load"
         elif strain * height >= comp.stop_displacement_m:
@@ -90,7 +109,7 @@ def run(ctx: RunContext, pop) -> dict:
         elif z <= floor:
             stop_reason = "plate floor"
         if clock.time_s >= next_snapshot:
-            ctx.snapshot(NAME)
+            ctx.snapshot(name)
             next_snapshot += cfg.numerics.output.snapshot_interval_s
         if progress is not None:
             done = max(load / comp.stop_load_N, strain * height / comp.stop_displacement_m)
@@ -98,6 +117,6 @@ def run(ctx: RunContext, pop) -> dict:
                             t_s=clock.time_s, strain=strain, stress_MPa=stress * 1e-6)
     if progress is not None:
         progress.done()
-    ctx.snapshot(NAME)
+    ctx.snapshot(name)
     return {"stop_reason": stop_reason, "time_s": clock.time_s, "steps": clock.steps,
             "plate_start_z_m": z_start, "preload_displacement_m": preload_displacement}

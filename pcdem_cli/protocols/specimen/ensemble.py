@@ -28,14 +28,17 @@ def _progress(label: str, interval_s: float, stage: str) -> Progress:
     return Progress(f"{label}{stage}", interval_s=interval_s)
 
 
-def _run_in_worker(cfg: MixConfig, seed: int, out_dir: Path, config_path: str, quiet: bool):
+def _run_in_worker(cfg: MixConfig, seed: int, out_dir: Path, config_path: str, quiet: bool,
+                   compare_laws: tuple[str, ...]):
     numba.set_num_threads(1)
     progress = None if quiet else functools.partial(_progress, f"seed {seed} ", 10.0)
-    return run_specimen(cfg, seed, specimen_dir(out_dir, seed), config_path, progress)
+    return run_specimen(cfg, seed, specimen_dir(out_dir, seed), config_path, progress,
+                        compare_laws)
 
 
 def run_specimens(cfg: MixConfig, seeds: list[int], out_dir: Path, config_path: str,
-                  workers: int | None = None, quiet: bool = False) -> list[dict]:
+                  workers: int | None = None, quiet: bool = False,
+                  compare_laws: tuple[str, ...] = ()) -> list[dict]:
     """Run every seed; returns their summaries in seed order."""
     out_dir.mkdir(parents=True, exist_ok=True)
     workers = min(len(seeds), workers or os.cpu_count() or 1)
@@ -45,11 +48,11 @@ def run_specimens(cfg: MixConfig, seeds: list[int], out_dir: Path, config_path: 
             progress = None if quiet else functools.partial(
                 _progress, f"seed {seed} " if len(seeds) > 1 else "", 0.5)
             summaries.append(run_specimen(cfg, seed, specimen_dir(out_dir, seed), config_path,
-                                          progress))
+                                          progress, compare_laws))
     else:
         with ProcessPoolExecutor(max_workers=workers) as pool:
-            futures = [pool.submit(_run_in_worker, cfg, s, out_dir, config_path, quiet)
-                       for s in seeds]
+            futures = [pool.submit(_run_in_worker, cfg, s, out_dir, config_path, quiet,
+                                   compare_laws) for s in seeds]
             summaries = [f.result() for f in futures]
     link_specimens(out_dir, seeds)
     return summaries

@@ -5,6 +5,7 @@ sample, so an interrupted run stays readable), one ``<stage>.xmf`` per stage for
 ``summary.json``. Returns the summary.
 """
 
+import copy
 import dataclasses
 import json
 import time
@@ -21,7 +22,7 @@ from ...provenance import config_hash, versions
 from ..placement import place_population
 from . import compaction, deposition, strike_off
 from .numerics import choose_numerics
-from .scene import build_scene, build_simulation
+from .scene import build_scene, build_simulation, law_params
 from .stage import RunContext
 
 STAGES = (deposition, strike_off, compaction)
@@ -72,8 +73,15 @@ def prepare(cfg: MixConfig, seed: int):
     return pop, numerics, placement, sim
 
 
+def comparison_stage(law: str) -> str:
+    """Record name of the compaction of the same specimen with another law."""
+    return f"{compaction.NAME}_{law}"
+
+
 def run_specimen(cfg: MixConfig, seed: int, out_dir: Path, config_path: str = "",
-                 progress=None) -> dict:
+                 progress=None, compare_laws: tuple[str, ...] = ()) -> dict:
+    """One specimen; ``compare_laws``: also compact the same struck-off specimen with each of
+    these laws (recorded as stage ``compaction_<law>``)."""
     started = time.perf_counter()
     out_dir.mkdir(parents=True, exist_ok=True)
     pop, numerics, placement, sim = prepare(cfg, seed)
@@ -81,12 +89,15 @@ def run_specimen(cfg: MixConfig, seed: int, out_dir: Path, config_path: str = ""
     results = {}
     with RunFile(h5_path, cfg, seed, numerics.as_dict()) as run_file:
         ctx = RunContext(sim, cfg, numerics, run_file, progress)
-        for stage in STAGES:
-            results[stage.NAME] = (stage.run(ctx, pop) if stage is compaction
-                                   else stage.run(ctx))
+        results[deposition.NAME] = deposition.run(ctx)
+        results[strike_off.NAME] = strike_off.run(ctx)
+        twins = {law: copy.deepcopy(sim) for law in compare_laws}
+        results[compaction.NAME] = compaction.run(ctx, pop)
+        for law, twin in twins.items():
+            results[comparison_stage(law)] = compact_with_law(ctx, twin, law, pop)
         run_file.set_numerics({**numerics.as_dict(), "engine": sim.numerics()})
-    for stage in STAGES:
-        write_xdmf(h5_path, stage.NAME, out_dir / f"{stage.NAME}.xmf")
+    for stage in [s.NAME for s in STAGES] + [comparison_stage(law) for law in compare_laws]:
+        write_xdmf(h5_path, stage, out_dir / f"{stage}.xmf")
     series = read_series(h5_path, compaction.NAME)
     summary = specimen_summary(cfg, seed, config_path, placement.positions_m.shape[0], numerics,
                                results, series, sim, time.perf_counter() - started)
@@ -94,12 +105,25 @@ def run_specimen(cfg: MixConfig, seed: int, out_dir: Path, config_path: str = ""
     return summary
 
 
+def compact_with_law(ctx: RunContext, sim, law: str, pop) -> dict:
+    """The compaction of a copy of the struck-off specimen under another contact law, with
+    that law's own numerics (a law with an explicit dashpot may need a shorter step)."""
+    cfg = ctx.cfg.model_copy(update={"contact": ctx.cfg.contact.model_copy(update={"law": law})})
+    numerics = choose_numerics(cfg, pop)
+    sim.set_law(law, law_params(cfg, numerics.core_stiffness_N_per_m))
+    twin = RunContext(sim, cfg, numerics, ctx.run_file, ctx.progress)
+    twin.time_s = ctx.time_s
+    result = compaction.run(twin, pop, comparison_stage(law))
+    result["dt_s"] = numerics.compaction.dt_s
+    return result
+
+
 def specimen_summary(cfg, seed, config_path, n_poured, numerics, results, series, sim,
                      wall_time) -> dict:
     curve = simulated_curve(series, press_test(cfg))
     so, comp = results[strike_off.NAME], results[compaction.NAME]
     loaded = series["stress_Pa"] >= cfg.protocol.compaction.preload_Pa
-    steps = sum(r["steps"] for r in results.values())
+    steps = sum(results[stage.NAME]["steps"] for stage in STAGES)
     return {
         "config": config_path,
         "config_sha256": config_hash(cfg),
