@@ -48,8 +48,17 @@ class DepositionConfig(StrictModel):
 class StrikeOffConfig(StrictModel):
     """The plate slides over the mould top, the excess and the funnel go (§6.1)."""
 
-    settle_min_time_s: Positive = Field(0.05, description="simulated settling time, at least")
-    settle_max_time_s: Positive = Field(0.3, description="simulated settling time, at most")
+    stiffening_time_s: Positive = Field(
+        0.1,
+        description="the cores stiffen from the settling to the compaction value over this "
+        "simulated time (many oscillation periods, so the bed stays at rest)",
+    )
+    settle_min_time_s: Positive = Field(
+        0.05, description="simulated settling time after the stiffening, at least"
+    )
+    settle_max_time_s: Positive = Field(
+        0.3, description="simulated settling time after the stiffening, at most"
+    )
 
 
 class CompactionConfig(StrictModel):

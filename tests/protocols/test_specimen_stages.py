@@ -325,12 +325,9 @@ def struck_auto(small_cfg):
     return cfg, pop, numerics, sim, ctx.run_file.arrays(strike_off.NAME)
 
 
-@pytest.mark.xfail(reason="compaction.run raises every contact's core stiffness from the settling "
-                   "value to the compaction value at once; the core overlaps the soft cores "
-                   "took under the bed's weight (~0.1 mm, not 'a few micrometres') then push "
-                   "with hundreds of newtons and the settled bed explodes before the plate "
-                   "loads it", strict=False)
 def test_the_settled_bed_stays_at_rest_when_the_compaction_begins(struck_auto):
+    """The cores stiffen to the compaction value during the strike-off: the bed the plate
+    meets must be at rest (a sudden switch once kicked it apart with hundreds of newtons)."""
     cfg, pop, numerics, sim, settled = struck_auto
     assert numerics.core_stiffness_settling_N_per_m < 0.01 * numerics.core_stiffness_N_per_m
     assert settled["kinetic_ratio"][-1] < cfg.protocol.deposition.settled_kinetic_ratio

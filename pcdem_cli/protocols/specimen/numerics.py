@@ -15,14 +15,18 @@ keeps the core overlap below the same fraction under (a) the weight of the poure
 F = 2·σ_col·d̄² with σ_col = ρ·φ_loose·g·h_fill, and (b) the impact of a particle of each class
 falling from the top of the pour onto the bed (whose top is at the fill height), less the
 energy its paste layer stores at full paste overlap, ∫ K·B_k,mn·V_u(u)·u du (the Maxwell
-spring is what resists an impact). The stiffer compaction value replaces it when the plate
-comes in; the inherited core overlaps are then a few micrometres, so the forces settle within a
-few steps.
+spring is what resists an impact). At the strike-off the cores stiffen gradually to the
+compaction value (``strike_off.stiffen``) before the specimen settles for the last time, so the
+overlaps the soft cores took under the weight (up to ~0.1 mm) relax quasi-statically and the
+plate meets a bed at rest. That stage scales the inertia with the stiffness, by up to
+f_s = k_compaction / k_settling (capped at the compaction's f), which keeps the settling time
+step and the number of steps per oscillation period: the bed is at rest and nothing is
+imposed, so the quasi-static argument holds as in the compaction.
 
 Inertia scaling (compaction only). The compaction is quasi-static, so the inertial mass may be
 scaled by f (the weight keeps the true mass). "auto" takes the largest f that keeps the inertial
 number I = γ̇·d̄·sqrt(ρ·f/P) at the pre-load below ``max_inertial_number``, with γ̇ = v/H. The
-deposition and strike-off fall under gravity: scaling their inertia would slow the fall by
+deposition falls under gravity: scaling their inertia would slow the fall by
 sqrt(f) without saving a step (impact overlaps depend on the energy m·g·h only), so they keep
 the true masses.
 
@@ -60,7 +64,8 @@ class RunNumerics:
     stiffness_scaling: float  # used / paper
     largest_contact_force_N: float  # the estimate behind the auto core stiffness
     inertial_number_at_preload: float
-    settling: StageNumerics  # deposition and strike-off
+    settling: StageNumerics  # deposition and the removal of the excess
+    strike_off: StageNumerics  # the last settling, at the compaction's core stiffness
     compaction: StageNumerics
 
     def as_dict(self) -> dict:
@@ -102,9 +107,11 @@ def choose_numerics(cfg: MixConfig, pop: Population,
     k_paste, eta = _paste_extremes(cfg, pop)
     m_min = min(c.particle_mass_kg for c in pop.classes)
     settling = _stage(n.time_step, max(k_settle, k_paste), m_min, 1.0, eta)
+    f_strike = min(max(1.0, k_core / k_settle), f)
+    strike = _stage(n.time_step, max(k_core, k_paste), m_min, f_strike, eta)
     compaction = _stage(n.time_step, max(k_core, k_paste), m_min, f, eta)
     return RunNumerics(k_core, k_settle, k_paper, k_core / k_paper, f_max, inertial, settling,
-                       compaction)
+                       strike, compaction)
 
 
 def settling_core_stiffness(cfg: MixConfig, pop: Population, d_mean: float,

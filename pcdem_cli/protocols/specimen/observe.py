@@ -49,13 +49,19 @@ def contact_counts(sim: Simulation) -> dict[str, float]:
     }
 
 
-def kinetic_ratio(sim: Simulation, kinetic_energy: float) -> float:
-    """Kinetic energy per particle over m·g·d of the mean particle (the settling criterion)."""
+def kinetic_ratio(sim: Simulation) -> float:
+    """Kinetic energy per particle over m̄·g·d̄ of the mean particle (the settling criterion).
+
+    With the true masses, not the inertial ones: the criterion is about how fast the particles
+    still move, and must not change when a stage scales the inertia."""
     p = sim.particles
     if p.n == 0:
         return 0.0
+    true = p.mass_gravity / p.mass_inertial
+    energy = 0.5 * float((p.mass_gravity * (p.velocity**2).sum(axis=1)).sum()
+                         + (true * p.moment_of_inertia * (p.angular_velocity**2).sum(axis=1)).sum())
     scale = float(p.mass_gravity.mean() * GRAVITY * 2.0 * p.outer_radius.mean())
-    return kinetic_energy / (p.n * scale)
+    return energy / (p.n * scale)
 
 
 def snapshot_arrays(sim: Simulation) -> dict[str, np.ndarray]:

@@ -148,6 +148,8 @@ def specimen_summary(cfg, seed, config_path, n_poured, numerics, results, series
         "numerics": {
             "dt_s": numerics.compaction.dt_s,
             "dt_settling_s": numerics.settling.dt_s,
+            "dt_strike_off_s": numerics.strike_off.dt_s,
+            "mass_scaling_strike_off": numerics.strike_off.mass_scaling,
             "mass_scaling": numerics.compaction.mass_scaling,
             "stiffness_scaling": numerics.stiffness_scaling,
             "core_stiffness_N_per_m": numerics.core_stiffness_N_per_m,

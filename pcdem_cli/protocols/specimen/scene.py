@@ -77,6 +77,13 @@ def law_params(cfg: MixConfig, core_stiffness: float) -> np.ndarray:
     return get_law(contact.law).pack(contact)
 
 
+def set_inertia_scaling(sim, factor: float) -> None:
+    """Inertial mass and moment = factor × true ones (the weight keeps the true mass)."""
+    p = sim.particles
+    p.mass_inertial[:] = p.mass_gravity * factor
+    p.moment_of_inertia[:] = 0.4 * p.mass_gravity * p.outer_radius**2 * factor
+
+
 def build_simulation(cfg: MixConfig, scene: Scene, core_stiffness: float, dt: float):
     from ...engine.numerics import HealthLimits
     from ...engine.simulation import Simulation

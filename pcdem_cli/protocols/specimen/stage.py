@@ -38,7 +38,7 @@ def base_sample(sim: Simulation, stage_time: float, run_time: float) -> dict[str
         "time_s": run_time,
         "stage_time_s": stage_time,
         "kinetic_energy_J": ke,
-        "kinetic_ratio": observe.kinetic_ratio(sim, ke),
+        "kinetic_ratio": observe.kinetic_ratio(sim),
         "bed_height_m": observe.bed_height(sim),
         "n_particles": float(sim.particles.n),
     }

@@ -2,18 +2,32 @@
 
 Every particle whose centre is above the mould top is removed (the sliding plate pushes it
 off), the funnel leaves the scene, and the specimen settles again (same criterion and damping
-as the deposition, at least ``settle_min_time_s``). The specimen's mass and initial porosity
-are measured here, in the 200 mm mould.
+as the deposition, at least ``settle_min_time_s``). Over the first ``stiffening_time_s`` the
+cores stiffen gradually from the settling value to the compaction's (``numerics``: the inertia
+is scaled with the stiffness, so the step stays that of the settling): the overlaps the soft
+cores took under the weight relax quasi-statically instead of kicking the bed apart, and the
+plate meets a bed at rest under the stiffness it will be pressed with. The specimen's mass and
+initial porosity are measured here, in the 200 mm mould.
 """
 
 import numpy as np
 
 from ...engine.walls import retired
 from . import observe
-from .scene import FUNNEL
+from .scene import FUNNEL, law_params, set_inertia_scaling
 from .stage import RunContext, StageClock, base_sample
 
 NAME = "strike_off"
+
+
+def stiffen(ctx: RunContext, fraction: float) -> None:
+    """Core stiffness a ``fraction`` (0-1) of the way, geometrically, from the settling value
+    to the compaction's, the inertia scaled with it so that the step stays the same."""
+    n = ctx.numerics
+    k0, k1 = n.core_stiffness_settling_N_per_m, n.core_stiffness_N_per_m
+    k = k0 * (k1 / k0) ** min(max(fraction, 0.0), 1.0)
+    set_inertia_scaling(ctx.sim, min(k / k0, n.strike_off.mass_scaling))
+    ctx.sim.params[:] = law_params(ctx.cfg, k)
 
 
 def run(ctx: RunContext) -> dict:
@@ -24,13 +38,15 @@ def run(ctx: RunContext) -> dict:
     removed = int(np.count_nonzero(above))
     sim.remove(above)
     sim.set_wall(FUNNEL, retired())
+    sim.dt = ctx.numerics.strike_off.dt_s
     so, dep = cfg.protocol.strike_off, cfg.protocol.deposition
     clock = StageClock()
-    while clock.time_s < so.settle_max_time_s:
+    while clock.time_s < so.stiffening_time_s + so.settle_max_time_s:
+        stiffen(ctx, clock.time_s / so.stiffening_time_s)
         ctx.tick(clock, dep.sampling_interval_s)
         sample = base_sample(sim, clock.time_s, ctx.time_s)
         ctx.record(NAME, sample)
-        if (clock.time_s >= so.settle_min_time_s
+        if (clock.time_s >= so.stiffening_time_s + so.settle_min_time_s
                 and sample["kinetic_ratio"] < dep.settled_kinetic_ratio):
             break
     ctx.snapshot(NAME)
