@@ -1,6 +1,6 @@
 """The test protocol (paper §2.4, §6.1): filling, strike-off, displacement-controlled compaction."""
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from ..units import KN, MM, MPA, PER_MIN
 from .types import Positive, PositiveInt, StrictModel
@@ -65,6 +65,11 @@ class CompactionConfig(StrictModel):
     """The press test of §2.4."""
 
     press_speed_mm_per_min: Positive = Field(20.0, description="plate speed (§2.4: 3.33e-4 m/s)")
+    approach_speed_mm_per_min: Positive = Field(
+        100.0,
+        description="plate speed until the pre-load is reached (not in the paper: testing "
+        "machines approach faster; set it to press_speed_mm_per_min to approach at test speed)",
+    )
     preload_MPa: Positive = Field(0.0127, description="measurement starts at this stress (§2.4)")
     stop_load_kN: Positive = Field(10.0, description="stop at this load (load-cell limit, §2.4)")
     stop_displacement_mm: Positive = Field(40.0, description="or at this displacement (§2.4)")
@@ -73,6 +78,20 @@ class CompactionConfig(StrictModel):
     @property
     def speed_m_per_s(self) -> float:
         return self.press_speed_mm_per_min * MM * PER_MIN
+
+    @property
+    def approach_speed_m_per_s(self) -> float:
+        return self.approach_speed_mm_per_min * MM * PER_MIN
+
+    @model_validator(mode="after")
+    def _approach_not_slower(self):
+        if self.approach_speed_mm_per_min < self.press_speed_mm_per_min:
+            raise ValueError(
+                f"approach_speed_mm_per_min {self.approach_speed_mm_per_min} is below "
+                f"press_speed_mm_per_min {self.press_speed_mm_per_min}: the approach is at "
+                "least as fast as the test"
+            )
+        return self
 
     @property
     def preload_Pa(self) -> float:

@@ -1,7 +1,11 @@
 """Compaction (§2.4, §6.1): the Ø95 mm plate descends at the press speed into the specimen.
 
-The plate starts just above the highest particle (the press's approach before first contact
-carries no load and is not simulated) and moves at the constant press speed. Every
+The plate starts on the highest particle (the press's travel before the first contact carries
+no load and is not simulated) and approaches at ``approach_speed_mm_per_min`` until the load
+reaches the pre-load, then moves at the press speed, as a testing machine does; the curve
+starts at the pre-load, so the approach only shortens the simulated time (the top layer
+rearranges and the paste creeps under the specimen's weight for a few centimetres before the
+pre-load is reached). Every
 ``sampling_interval_s`` (0.2 s, the press's acquisition) the plate's load and position are
 recorded with the state of the bed. Displacement is counted from the mould top (the struck-off
 specimen height H = 200 mm), as the press's transducer would after zeroing on the specimen.
@@ -22,7 +26,7 @@ import math
 import numpy as np
 
 from ...engine.numerics import CORE_STIFFNESS_FIELD, SAFETY_FIELD, EngineHealthError
-from ...engine.walls import ORIGIN
+from ...engine.walls import ORIGIN, VELOCITY
 from . import observe
 from .numerics import mean_outer_diameter
 from .scene import COMPACTION_SKIN_FRACTION, PLATE, plate, set_inertia_scaling, skin
@@ -56,9 +60,8 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     height = cfg.geometry.mould.height_m
     area = math.pi * cfg.geometry.mould.radius_m**2
     z_start = observe.bed_height(sim)
-    sim.set_wall(PLATE, plate(cfg, z_start, comp.speed_m_per_s))
+    sim.set_wall(PLATE, plate(cfg, z_start, comp.approach_speed_m_per_s))
     floor = 2.0 * float(sim.particles.outer_radius.max())
-    rate = comp.speed_m_per_s / height
     d_mean, rho = mean_outer_diameter(pop), pop.coated_density
 
     clock = StageClock()
@@ -76,8 +79,10 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
         z_prev, load_prev = z, load
         displacement = height - z
         stress = load / area
+        speed = -float(sim.walls[PLATE, VELOCITY + 2])
         if preload_displacement is None and stress >= comp.preload_Pa:
             preload_displacement = displacement
+            sim.walls[PLATE, VELOCITY + 2] = -comp.speed_m_per_s  # the test speed from here
         strain = ((displacement - preload_displacement) / height
                   if preload_displacement is not None else 0.0)
         sample = base_sample(sim, clock.time_s, ctx.time_s)
@@ -88,7 +93,8 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
             "stress_Pa": stress,
             "strain": strain,
             "porosity": observe.porosity_below(sim, cfg.geometry.mould.radius_m, z),
-            "inertial_number": rate * d_mean * math.sqrt(
+            "plate_speed_m_per_s": speed,
+            "inertial_number": speed / height * d_mean * math.sqrt(
                 rho * stage_numerics.mass_scaling / max(stress, comp.preload_Pa)),
             "kinetic_to_work": sample["kinetic_energy_J"] / work if work > 0.0 else np.nan,
         })

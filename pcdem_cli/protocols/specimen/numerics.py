@@ -19,9 +19,9 @@ spring is what resists an impact). At the strike-off the cores stiffen gradually
 compaction value (``strike_off.stiffen``) before the specimen settles for the last time, so the
 overlaps the soft cores took under the weight (up to ~0.1 mm) relax quasi-statically and the
 plate meets a bed at rest. That stage scales the inertia with the stiffness, by up to
-f_s = k_compaction / k_settling (capped at the compaction's f), which keeps the settling time
-step and the number of steps per oscillation period: the bed is at rest and nothing is
-imposed, so the quasi-static argument holds as in the compaction.
+f_s = k_compaction / max(k_settling, k_paste) (capped at the compaction's f), which keeps the
+settling time step stable and the number of steps per oscillation period: the bed is at rest
+and nothing is imposed, so the quasi-static argument holds as in the compaction.
 
 Inertia scaling (compaction only). The compaction is quasi-static, so the inertial mass may be
 scaled by f (the weight keeps the true mass). "auto" takes the largest f that keeps the inertial
@@ -35,6 +35,7 @@ paste overlap), the smallest inertial mass and the explicit dashpots of the law,
 safety factor; or the fixed step of the config.
 """
 
+import dataclasses
 import math
 from dataclasses import asdict, dataclass
 
@@ -107,8 +108,10 @@ def choose_numerics(cfg: MixConfig, pop: Population,
     k_paste, eta = _paste_extremes(cfg, pop)
     m_min = min(c.particle_mass_kg for c in pop.classes)
     settling = _stage(n.time_step, max(k_settle, k_paste), m_min, 1.0, eta)
-    f_strike = min(max(1.0, k_core / k_settle), f)
-    strike = _stage(n.time_step, max(k_core, k_paste), m_min, f_strike, eta)
+    # while the cores stiffen, inertia grows with the stiffness above the settling step's
+    # reference, so the settling step stays stable (strike_off.stiffen)
+    f_strike = min(max(1.0, k_core / max(k_settle, k_paste)), f)
+    strike = dataclasses.replace(settling, mass_scaling=f_strike)
     compaction = _stage(n.time_step, max(k_core, k_paste), m_min, f, eta)
     return RunNumerics(k_core, k_settle, k_paper, k_core / k_paper, f_max, inertial, settling,
                        strike, compaction)

@@ -64,6 +64,11 @@ SETTLING_SKIN_FRACTION = 0.5
 COMPACTION_SKIN_FRACTION = 0.1
 
 
+#: no particle of a pour or a press moves this fast (a 0.5 m free fall reaches 3 m/s): faster
+#: means the integration creates energy, and the engine's health check stops the run
+MAX_SPEED_M_PER_S = 10.0
+
+
 def skin(particles: Particles, fraction: float) -> float:
     return fraction * 2.0 * float(particles.outer_radius.min())
 
@@ -92,4 +97,5 @@ def build_simulation(cfg: MixConfig, scene: Scene, core_stiffness: float, dt: fl
     return Simulation(p, scene.walls, law=cfg.contact.law,
                       params=law_params(cfg, core_stiffness), dt=dt,
                       skin=skin(p, SETTLING_SKIN_FRACTION),
-                      limits=HealthLimits(max_overlap_fraction=0.5))
+                      limits=HealthLimits(max_overlap_fraction=0.5,
+                                          max_speed_m_per_s=MAX_SPEED_M_PER_S))

@@ -26,7 +26,10 @@ def stiffen(ctx: RunContext, fraction: float) -> None:
     n = ctx.numerics
     k0, k1 = n.core_stiffness_settling_N_per_m, n.core_stiffness_N_per_m
     k = k0 * (k1 / k0) ** min(max(fraction, 0.0), 1.0)
-    set_inertia_scaling(ctx.sim, min(k / k0, n.strike_off.mass_scaling))
+    # the scaling reaches strike_off.mass_scaling with k = k1 and keeps k / scaling at or
+    # below the stiffness the settling step was chosen for
+    reference = k1 / n.strike_off.mass_scaling
+    set_inertia_scaling(ctx.sim, min(max(1.0, k / reference), n.strike_off.mass_scaling))
     ctx.sim.params[:] = law_params(ctx.cfg, k)
 
 
