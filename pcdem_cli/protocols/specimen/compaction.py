@@ -1,11 +1,11 @@
 """Compaction (§2.4, §6.1): the Ø95 mm plate descends at the press speed into the specimen.
 
-The plate starts on the highest particle (the press's travel before the first contact carries
-no load and is not simulated) and approaches at ``approach_speed_mm_per_min`` until the load
-reaches the pre-load, then moves at the press speed, as a testing machine does; the curve
-starts at the pre-load, so the approach only shortens the simulated time (the top layer
-rearranges and the paste creeps under the specimen's weight for a few centimetres before the
-pre-load is reached). Every
+The plate starts on the highest particle and, while it touches nothing, follows the top of
+the bed down (the press's travel through air carries no load and is not simulated; the bed
+may still be sinking under its own weight, the paste being a Maxwell fluid). It approaches at
+``approach_speed_mm_per_min`` until the load reaches the pre-load, then moves at the press
+speed, as a testing machine does; the curve starts at the pre-load, so the approach only
+shortens the simulated time. Every
 ``sampling_interval_s`` (0.2 s, the press's acquisition) the plate's load and position are
 recorded with the state of the bed. Displacement is counted from the mould top (the struck-off
 specimen height H = 200 mm), as the press's transducer would after zeroing on the specimen.
@@ -48,6 +48,14 @@ def energy_blow_up(sample: dict, dt: float) -> str:
             "max_core_overlap_fraction up, which softens the cores)")
 
 
+def follow_bed(sim) -> None:
+    """Lower the plate, touching nothing, onto the top of the bed (the settling bed may sink
+    away from it faster than the approach): the press's travel through air is not simulated."""
+    top = observe.bed_height(sim)
+    if top < float(sim.walls[PLATE, ORIGIN + 2]):
+        sim.walls[PLATE, ORIGIN + 2] = top
+
+
 def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     """Compact the specimen of ``ctx``; ``name`` is the stage's name in the record."""
     sim, cfg = ctx.sim, ctx.cfg
@@ -72,6 +80,8 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     stop_reason = None
     ctx.snapshot(name)
     while stop_reason is None:
+        if preload_displacement is None and not np.any(sim.wall_history[:, PLATE, 0]):
+            follow_bed(sim)
         ctx.tick(clock, comp.sampling_interval_s)
         z = float(sim.walls[PLATE, ORIGIN + 2])
         load = float(sim.reaction[PLATE, 2])
