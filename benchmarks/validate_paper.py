@@ -28,11 +28,16 @@ from pcdem_cli.analysis.validation import compare_final_stretch
 CONFIGS = ("G015", "G022", "variants/G022_K1000", "Ca029", "Cb029")
 
 
-def run(config: str, out: Path, seeds: int, reuse: bool) -> RunFolder:
+def run(config: str, out: Path, seeds: int, reuse: bool) -> RunFolder | None:
+    """The finished run folder, or None (with the run's message) if the run stopped."""
     folder = out / config.replace("/", "_")
     if not (reuse and (folder / "summary.json").is_file()):
-        subprocess.run([sys.executable, "-m", "pcdem_cli", "run", f"configs/{config}.yaml",
-                        "--out", str(folder), "--seeds", str(seeds), "--quiet"], check=True)
+        done = subprocess.run([sys.executable, "-m", "pcdem_cli", "run", f"configs/{config}.yaml",
+                               "--out", str(folder), "--seeds", str(seeds), "--quiet"],
+                              capture_output=True, text=True)
+        if done.returncode != 0:
+            print(f"{config}: {done.stderr.strip()}")
+            return None
     return RunFolder(folder)
 
 
@@ -47,8 +52,9 @@ def main() -> None:
     parser.add_argument("--reuse", action="store_true")
     args = parser.parse_args()
     runs = {c: run(c, args.out, args.seeds, args.reuse) for c in CONFIGS}
+    runs = {c: r for c, r in runs.items() if r is not None}
     summaries = {c: json.loads((args.out / c.replace("/", "_") / "summary.json").read_text())
-                 for c in CONFIGS}
+                 for c in runs}
     print("| mix | particles | mass (kg) | initial porosity | final strain | stop | "
           "stress at 0.05 (MPa) | wall time (s) |")
     print("|---|---|---|---|---|---|---|---|")

@@ -1,6 +1,6 @@
 """The test protocol (paper §2.4, §6.1): filling, strike-off, displacement-controlled compaction."""
 
-from pydantic import Field, model_validator
+from pydantic import Field
 
 from ..units import KN, MM, MPA, PER_MIN
 from .types import Positive, PositiveInt, StrictModel
@@ -68,7 +68,8 @@ class CompactionConfig(StrictModel):
     approach_speed_mm_per_min: Positive = Field(
         100.0,
         description="plate speed until the pre-load is reached (not in the paper: testing "
-        "machines approach faster; set it to press_speed_mm_per_min to approach at test speed)",
+        "machines approach faster; at or below press_speed_mm_per_min the plate approaches at "
+        "the test speed)",
     )
     preload_MPa: Positive = Field(0.0127, description="measurement starts at this stress (§2.4)")
     stop_load_kN: Positive = Field(10.0, description="stop at this load (load-cell limit, §2.4)")
@@ -81,17 +82,8 @@ class CompactionConfig(StrictModel):
 
     @property
     def approach_speed_m_per_s(self) -> float:
-        return self.approach_speed_mm_per_min * MM * PER_MIN
-
-    @model_validator(mode="after")
-    def _approach_not_slower(self):
-        if self.approach_speed_mm_per_min < self.press_speed_mm_per_min:
-            raise ValueError(
-                f"approach_speed_mm_per_min {self.approach_speed_mm_per_min} is below "
-                f"press_speed_mm_per_min {self.press_speed_mm_per_min}: the approach is at "
-                "least as fast as the test"
-            )
-        return self
+        """Never slower than the test itself."""
+        return max(self.approach_speed_mm_per_min, self.press_speed_mm_per_min) * MM * PER_MIN
 
     @property
     def preload_Pa(self) -> float:

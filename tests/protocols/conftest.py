@@ -48,8 +48,8 @@ SMALL = {
         },
     },
     "numerics": {
-        # one core stiffness for every stage: see test_specimen_stages.py for what the automatic
-        # policy's switch at the compaction does to a settled bed
+        # one core stiffness for every stage keeps these runs short; the automatic policy's
+        # stiffening at the strike-off is tested in test_specimen_stages.py
         "core_stiffness": {"policy": "fixed", "stiffness_N_per_m": 3.0e6},
         "mass_scaling": {"max_inertial_number": 0.01},
         "output": {"snapshot_interval_s": 1.0},
