@@ -56,6 +56,17 @@ def follow_bed(sim) -> None:
         sim.walls[PLATE, ORIGIN + 2] = top
 
 
+def stop_criterion(comp, load: float, after_preload_m: float, z: float, floor: float):
+    """Why the test stops now (the module docstring's order), or None."""
+    if load >= comp.stop_load_N:
+        return "load"
+    if after_preload_m >= comp.stop_displacement_m:
+        return "displacement"
+    if z <= floor:
+        return "plate floor"
+    return None
+
+
 def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     """Compact the specimen of ``ctx``; ``name`` is the stage's name in the record."""
     sim, cfg = ctx.sim, ctx.cfg
@@ -111,12 +122,7 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
         ctx.record(name, sample)
         if preload_displacement is not None and sample["kinetic_to_work"] > BLOW_UP:
             raise EngineHealthError([energy_blow_up(sample, sim.dt)])
-        if load >= comp.stop_load_N:
-            stop_reason = "load"
-        elif strain * height >= comp.stop_displacement_m:
-            stop_reason = "displacement"
-        elif z <= floor:
-            stop_reason = "plate floor"
+        stop_reason = stop_criterion(comp, load, strain * height, z, floor)
         if clock.time_s >= next_snapshot:
             ctx.snapshot(name)
             next_snapshot += cfg.numerics.output.snapshot_interval_s
