@@ -27,7 +27,7 @@ class TimeStepConfig(StrictModel):
         gt=0.0,
         le=1.0,
         description="fraction of the stable step of the stiffest pair on the lightest particle "
-        "(0.3 blows up the dense end of a G0.22 compaction: a particle has up to ~10 contacts)",
+        "(0.3 blew up the dense end of a G0.22 compaction: a particle has several contacts)",
     )
     fixed_s: Positive | None = Field(None, description="the step when policy is 'fixed'")
 

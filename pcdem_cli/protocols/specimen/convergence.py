@@ -19,6 +19,7 @@ import numpy as np
 
 from ...analysis.press_curve import stress_at_strain
 from ...analysis.tables import markdown, write_csv
+from ...progress import Progress
 from . import compaction, deposition, strike_off
 from .run import STRAINS, prepare, press_test, simulated_curve
 from .stage import RunContext
@@ -54,8 +55,6 @@ def variants(numerics):
 
 
 def check_convergence(cfg, out_dir: Path, config_path: str, quiet: bool = False) -> dict:
-    from ...progress import Progress
-
     progress = None if quiet else (lambda stage: Progress(f"convergence {stage}"))
     seed = cfg.numerics.seed
     pop, numerics, _, sim = prepare(cfg, seed)

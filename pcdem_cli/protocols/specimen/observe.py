@@ -10,15 +10,14 @@ paste layers overlap (u ≤ t_i + t_j), "core" once the cores touch, "wall" for 
 import numpy as np
 
 from ...engine.simulation import Simulation
+from ..pour_benchmark import sphere_volume_between
 
 GRAVITY = 9.81
 
 
 def sphere_volume_below(zc, r, z_top):
     """Volume of the spheres (centres zc, radii r) below the plane z = z_top."""
-    a = -r
-    b = np.clip(z_top - zc, -r, r)
-    return np.pi * (r * r * (b - a) - (b**3 - a**3) / 3.0)
+    return sphere_volume_between(zc, r, -np.inf, z_top)
 
 
 def porosity_below(sim: Simulation, radius: float, height: float) -> float:

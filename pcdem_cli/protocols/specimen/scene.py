@@ -10,9 +10,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...config.contact import CoreParams
 from ...config.mix import MixConfig
 from ...engine import walls
+from ...engine.numerics import HealthLimits
+from ...engine.simulation import Simulation
 from ...engine.state import Particles, spheres
+from ...laws.registry import get_law
 from ...mix.population import Population
 from ..placement import Placement
 
@@ -75,9 +79,6 @@ def skin(particles: Particles, fraction: float) -> float:
 
 def law_params(cfg: MixConfig, core_stiffness: float) -> np.ndarray:
     """The law's packed row with the core stiffness the run uses (numerics.choose_numerics)."""
-    from ...config.contact import CoreParams
-    from ...laws.registry import get_law
-
     contact = cfg.contact.model_copy(update={"core": CoreParams(stiffness_N_per_m=core_stiffness)})
     return get_law(contact.law).pack(contact)
 
@@ -90,9 +91,6 @@ def set_inertia_scaling(sim, factor: float) -> None:
 
 
 def build_simulation(cfg: MixConfig, scene: Scene, core_stiffness: float, dt: float):
-    from ...engine.numerics import HealthLimits
-    from ...engine.simulation import Simulation
-
     p = scene.particles
     return Simulation(p, scene.walls, law=cfg.contact.law,
                       params=law_params(cfg, core_stiffness), dt=dt,
