@@ -33,7 +33,7 @@ def load_model(path: str | Path, model: type[M]) -> M:
     docs = _resolve_chain(Path(path), ())
     merged: dict = {}
     for doc in docs:
-        merged = _merge(merged, doc.data)
+        merged = merge(merged, doc.data)
     try:
         return model.model_validate(merged)
     except ValidationError as err:
@@ -70,11 +70,11 @@ def _resolve_chain(path: Path, seen: tuple[Path, ...]) -> list[YamlDoc]:
     return chain
 
 
-def _merge(base: dict, over: dict) -> dict:
+def merge(base: dict, over: dict) -> dict:
     out = dict(base)
     for key, value in over.items():
         if isinstance(value, dict) and isinstance(out.get(key), dict):
-            out[key] = _merge(out[key], value)
+            out[key] = merge(out[key], value)
         else:
             out[key] = value
     return out
@@ -82,20 +82,24 @@ def _merge(base: dict, over: dict) -> dict:
 
 def _describe(error: dict, docs: list[YamlDoc], model: type[BaseModel]) -> str:
     """One line for one pydantic error: where, which field, which value, what is allowed."""
+    return f"{_origin(tuple(error['loc']), docs)}: {describe_error(error, model)}"
+
+
+def describe_error(error: dict, model: type[BaseModel]) -> str:
+    """Which field, which value, what is allowed (the line without its file)."""
     loc: Loc = tuple(error["loc"])
-    where = _origin(loc, docs)
     field = dotted(loc) or "(top level)"
     kind = error["type"]
     if kind == "extra_forbidden":
-        allowed = _allowed_keys(model, loc[:-1])
+        allowed = allowed_keys(model, loc[:-1])
         hint = f"; allowed here: {', '.join(allowed)}" if allowed else ""
-        return f"{where}: {field}: unknown key{hint}"
+        return f"{field}: unknown key{hint}"
     if kind == "missing":
-        return f"{where}: {field}: required field is missing"
+        return f"{field}: required field is missing"
     message = error["msg"].removeprefix("Value error, ")
     if isinstance(error.get("input"), dict):  # a check across fields: the message names them
-        return f"{where}: {field}: {message}"
-    return f"{where}: {field} = {_short(error.get('input'))}: {message}"
+        return f"{field}: {message}"
+    return f"{field} = {short_repr(error.get('input'))}: {message}"
 
 
 def _origin(loc: Loc, docs: list[YamlDoc]) -> str:
@@ -108,7 +112,7 @@ def _origin(loc: Loc, docs: list[YamlDoc]) -> str:
     return str(docs[-1].path)
 
 
-def _allowed_keys(model: type[BaseModel], loc: Loc) -> list[str]:
+def allowed_keys(model: type[BaseModel], loc: Loc) -> list[str]:
     """Field names of the model found at ``loc`` inside ``model`` (empty if not a model)."""
     current: object = model
     for part in loc:
@@ -139,6 +143,6 @@ def _unwrap(annotation: object) -> object:
     return annotation
 
 
-def _short(value: object, limit: int = 60) -> str:
+def short_repr(value: object, limit: int = 60) -> str:
     text = repr(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."

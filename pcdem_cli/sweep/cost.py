@@ -1,0 +1,56 @@
+"""What one specimen of a config will cost, before it runs (``pcdem sweep --dry-run``).
+
+wall ≈ c · Σ_stages (particles × steps), steps = simulated time / the stage's time step. The time
+steps and the particle count are exact (the run's own numerics and mass balance); the simulated
+times and c are typical values measured on the shipped mixes (docs/sweep.md), so the estimate
+is good to about a factor of two. Once variants have finished the progress display's ETA uses
+their measured times instead.
+"""
+
+from dataclasses import dataclass
+
+from ..config.mix import MixConfig
+from ..mix.population import build_population
+from ..protocols.specimen.numerics import choose_numerics
+from ..protocols.specimen.run import poured_population
+
+#: wall seconds per particle-step, one Numba thread on this class of machine (G0.22, Ca0.29)
+SECONDS_PER_PARTICLE_STEP = 1.0e-6
+#: simulated time the poured bed takes to settle (s, G0.22 and Ca0.29: 0.62, 0.73)
+DEPOSITION_S = 0.7
+#: settling after the cores stiffened (s; G0.22 and Ca0.29: 0.19, 0.30 after 0.1 s stiffening)
+STRIKE_OFF_SETTLE_S = 0.25
+#: the struck-off bed sinks this fraction of the mould height before the pre-load is reached
+#: (plate at the approach speed; G0.22 0.23, Ca0.29 0.42), then ~0.1 H at the press speed
+SINK_FRACTION, PRESS_FRACTION = 0.3, 0.1
+#: particles left after the strike-off per particle poured (G0.22 0.66, Ca0.29 0.60)
+KEPT_FRACTION = 0.65
+
+
+@dataclass(frozen=True)
+class CostEstimate:
+    n_poured: int
+    dt_compaction_s: float
+    steps: int
+    wall_s: float  # one specimen, one thread
+
+
+def estimate(cfg: MixConfig) -> CostEstimate:
+    pop = build_population(cfg)
+    n_poured = poured_population(cfg, pop).particles_to_generate
+    numerics = choose_numerics(cfg, pop)
+    dep, so, comp = cfg.protocol.deposition, cfg.protocol.strike_off, cfg.protocol.compaction
+    height = cfg.geometry.mould.height_m
+    t_dep = min(max(DEPOSITION_S, dep.min_time_s), dep.max_time_s)
+    t_so = so.stiffening_time_s + min(max(STRIKE_OFF_SETTLE_S, so.settle_min_time_s),
+                                      so.settle_max_time_s)
+    approach = max(comp.approach_speed_m_per_s, comp.speed_m_per_s)
+    travel = min(PRESS_FRACTION * height, comp.stop_displacement_m)
+    t_comp = SINK_FRACTION * height / approach + travel / comp.speed_m_per_s
+    stages = ((n_poured, t_dep, numerics.settling.dt_s),
+              (KEPT_FRACTION * n_poured, t_so, numerics.strike_off.dt_s),
+              (KEPT_FRACTION * n_poured, t_comp, numerics.compaction.dt_s))
+    steps = sum(t / dt for _, t, dt in stages)
+    particle_steps = sum(n * t / dt for n, t, dt in stages)
+    return CostEstimate(n_poured, numerics.compaction.dt_s, int(steps),
+                        SECONDS_PER_PARTICLE_STEP * particle_steps)

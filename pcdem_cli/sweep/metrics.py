@@ -1,0 +1,30 @@
+"""The figures of a specimen's ``summary.json`` that a sweep can tabulate, by name."""
+
+from ..protocols.specimen.run import STRAINS
+
+#: metric name -> key path into summary.json
+METRICS: dict[str, tuple[str, ...]] = {
+    "specimen_mass_kg": ("specimen_mass_kg",),
+    "n_particles": ("n_particles",),
+    "initial_porosity": ("initial_porosity",),
+    "final_porosity": ("final_porosity",),
+    "max_stress_MPa": ("max_stress_MPa",),
+    "final_strain": ("final_strain",),
+    **{f"stress_at_strain.{e:.2f}": ("stress_at_strain", f"{e:.2f}") for e in STRAINS},
+    "inertial_number_max": ("quasi_static", "inertial_number_max"),
+    "kinetic_to_work_max": ("quasi_static", "kinetic_to_work_max"),
+    "steps": ("numerics", "steps"),
+    "dt_s": ("numerics", "dt_s"),
+    "wall_time_s": ("wall_time_s",),
+}
+
+DEFAULT_METRICS = ("specimen_mass_kg", "initial_porosity", "final_porosity", "max_stress_MPa",
+                   "stress_at_strain.0.05", "stress_at_strain.0.10")
+
+
+def metric_value(summary: dict, name: str) -> float | None:
+    """The metric of one specimen summary; None where the run did not reach it."""
+    value: object = summary
+    for key in METRICS[name]:
+        value = value.get(key) if isinstance(value, dict) else None
+    return None if value is None else float(value)

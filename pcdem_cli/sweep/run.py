@@ -1,0 +1,176 @@
+"""``pcdem sweep``: load and check the sweep, run what is missing, write tables and figures.
+
+The output folder holds ``sweep.yaml`` (the sweep file as given), ``sweep.json`` (variants and
+provenance), ``variants/<hash>/`` (one run folder per variant, as ``pcdem run`` writes it, with
+its resolved ``config.yaml``), the tables (``results``) and the figures (``plots``).
+"""
+
+import json
+import shutil
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from ..analysis.run_report import write_report
+from ..config.loader import load_model
+from ..progress import Progress, format_seconds
+from ..protocols.specimen.ensemble import link_specimens
+from ..provenance import versions
+from .cost import estimate
+from .execute import CONFIG_FILE, DONE, FAILED, Task, execute, open_pool, specimen_status
+from .plots import plot_sweep
+from .results import seed_rows, variant_rows, write_tables
+from .spec import SweepSpec
+from .variants import Variant, build_variants, describe_point
+
+VARIANTS = "variants"
+
+
+def load_sweep(spec_path: Path) -> tuple[SweepSpec, list[Variant]]:
+    """The sweep file and every variant, all validated (ConfigError otherwise)."""
+    spec = load_model(spec_path, SweepSpec)
+    return spec, build_variants(spec, spec_path)
+
+
+def dry_run_rows(spec: SweepSpec, variants: list[Variant]) -> list[dict]:
+    rows = []
+    for v in variants:
+        cost = estimate(v.config)
+        rows.append({"point": v.index, "variant": v.name, "values": describe_point(v.point),
+                     "particles_poured": cost.n_poured, "dt_compaction_s": cost.dt_compaction_s,
+                     "steps": cost.steps, "estimated_s": cost.wall_s * spec.seeds})
+    return rows
+
+
+@dataclass
+class SweepOutcome:
+    variants: int
+    specimens: int
+    skipped: int  # finished before this invocation
+    ran: int
+    failed: int  # failed in this invocation
+    wall_s: float
+    written: list[str] = field(default_factory=list)
+
+
+def run_sweep(spec_path: Path, out_dir: Path, workers: int, dask: str | None = None,
+              quiet: bool = False, pool=None) -> SweepOutcome:
+    """``pool``: an already open ``execute.Pool`` (tests); otherwise one is opened."""
+    started = time.perf_counter()
+    spec, variants = load_sweep(spec_path)
+    vdir = out_dir / VARIANTS
+    _prepare_folders(spec_path, spec, variants, out_dir)
+    tasks = [Task(vdir / v.name, v.config.model_dump(mode="json"), s)
+             for v in variants for s in v.seeds(spec.seeds)
+             if specimen_status(vdir / v.name, s) != DONE]
+    total = len(variants) * spec.seeds
+    title = spec.name or spec_path.stem
+    status = {}
+    if tasks:
+        progress = None if quiet else _SweepProgress(total, total - len(tasks))
+        try:
+            status = _execute(tasks, pool, workers, dask, progress)
+        except KeyboardInterrupt:
+            rows = seed_rows(spec, variants, vdir)
+            write_tables(out_dir, spec, rows, title)
+            raise SweepInterrupted(sum(r["status"] == DONE for r in rows), total) from None
+        finally:
+            if progress is not None:
+                progress.done()
+    written = finish(out_dir, spec, variants, title)
+    return SweepOutcome(len(variants), total, total - len(tasks), len(tasks),
+                        sum(s == FAILED for s in status.values()),
+                        time.perf_counter() - started, written)
+
+
+class SweepInterrupted(Exception):
+    def __init__(self, done: int, total: int):
+        self.done, self.total = done, total
+        super().__init__(f"interrupted: {done} of {total} specimens finished (sweep.csv lists "
+                         "them); run the same command again to continue")
+
+
+def _execute(tasks, pool, workers, dask, progress):
+    if pool is not None:
+        return execute(tasks, pool, progress)
+    with open_pool(workers, dask) as opened:
+        if progress is not None:
+            progress.start(opened)
+        return execute(tasks, opened, progress)
+
+
+def _prepare_folders(spec_path: Path, spec: SweepSpec, variants: list[Variant],
+                     out_dir: Path) -> None:
+    vdir = out_dir / VARIANTS
+    vdir.mkdir(parents=True, exist_ok=True)
+    if spec_path.resolve() != (out_dir / "sweep.yaml").resolve():
+        shutil.copyfile(spec_path, out_dir / "sweep.yaml")
+    listing = {"sweep": str(spec_path), "name": spec.name, "mode": spec.mode,
+               "seeds": spec.seeds, "metrics": spec.metrics, "versions": versions(),
+               "variants": [{"point": v.index, "variant": v.name, "values": v.point,
+                             "config_sha256": v.sha256} for v in variants]}
+    (out_dir / "sweep.json").write_text(json.dumps(listing, indent=2) + "\n", encoding="utf-8")
+    for v in variants:
+        folder = vdir / v.name
+        folder.mkdir(exist_ok=True)
+        config = v.config.model_dump(mode="json")
+        (folder / CONFIG_FILE).write_text(yaml.safe_dump(config, sort_keys=False),
+                                          encoding="utf-8")
+        (folder / "variant.json").write_text(json.dumps(
+            {"point": v.index, "values": v.point, "config_sha256": v.sha256}, indent=2) + "\n",
+            encoding="utf-8")
+
+
+def finish(out_dir: Path, spec: SweepSpec, variants: list[Variant], title: str) -> list[str]:
+    """Each variant's run report (once its finished seeds change), then the sweep's tables
+    and figures."""
+    vdir = out_dir / VARIANTS
+    for v in variants:
+        done = [s for s in v.seeds(spec.seeds) if specimen_status(vdir / v.name, s) == DONE]
+        if done and _reported_seeds(vdir / v.name) != done:
+            link_specimens(vdir / v.name, done)
+            write_report(vdir / v.name)
+    rows = seed_rows(spec, variants, vdir)
+    written = write_tables(out_dir, spec, rows, title)
+    return written + plot_sweep(out_dir, spec, variant_rows(spec, rows), vdir)
+
+
+def _reported_seeds(variant_dir: Path):
+    path = variant_dir / "summary.json"
+    if not path.is_file():
+        return None
+    return json.loads(path.read_text(encoding="utf-8")).get("seeds")
+
+
+class _SweepProgress:
+    """One line over the specimens of the sweep: done / failed / running, ETA."""
+
+    def __init__(self, total: int, skipped: int):
+        self.total, self.skipped, self.slots = total, skipped, 1
+        self.line = Progress("sweep", interval_s=1.0)
+
+    def start(self, pool) -> None:
+        self.slots = pool.slots
+        self.line.stream.write(f"[sweep] {self.total - self.skipped} specimen(s) to run on "
+                               f"{pool.description}; {self.skipped} already finished\n")
+
+    def __call__(self, status: dict, n_tasks: int) -> None:
+        finished = len(status)
+        failed = sum(s == FAILED for s in status.values())
+        running = min(self.slots, n_tasks - finished)
+        self.line.update(finished / n_tasks, done=f"{self.skipped + finished}/{self.total}",
+                         failed=failed, running=running)
+
+    def done(self) -> None:
+        self.line.done()
+
+
+def human_outcome(outcome: SweepOutcome, out_dir: Path) -> str:
+    failed = f", {outcome.failed} failed (see sweep.md)" if outcome.failed else ""
+    return (f"{outcome.variants} variant(s), {outcome.specimens} specimen(s): "
+            f"{outcome.skipped} already finished, {outcome.ran} run{failed}; "
+            f"{format_seconds(outcome.wall_s)}\nwrote {out_dir}/"
+            + ", ".join(outcome.written))
+
