@@ -77,7 +77,7 @@ def plot_metrics(spec: SweepSpec, rows: list[dict], path: str, out: Path) -> Non
             x, labels = _positions(spec, path, mine)
             y = [np.nan if r[f"{metric}_mean"] is None else r[f"{metric}_mean"] for r in mine]
             err = [0.0 if r[f"{metric}_sd"] is None else r[f"{metric}_sd"] for r in mine]
-            label = ", ".join(f"{p} = {v}" for p, v in zip(others, key, strict=True)) or None
+            label = ", ".join(f"{p} = {v}" for p, v in zip(others, key, strict=False)) or None
             style = "o-" if spec.mode == "grid" else "o"
             ax.errorbar(x, y, yerr=err, fmt=style, color=f"C{g % 10}", capsize=3, ms=4,
                         label=label)

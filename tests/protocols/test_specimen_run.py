@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from pcdem_cli.analysis.press_curve import PressTest
+from pcdem_cli.engine.numerics import EngineHealthError
 from pcdem_cli.io.run_file import read_provenance, read_series
 from pcdem_cli.protocols.specimen import compaction
 from pcdem_cli.protocols.specimen.run import (
@@ -22,7 +23,7 @@ from pcdem_cli.protocols.specimen.run import (
     run_specimen,
     simulated_curve,
 )
-from tests.protocols.conftest import SEED
+from tests.protocols.conftest import SEED, with_changes
 
 STAGE_NAMES = [s.NAME for s in STAGES]
 COMMON = ("time_s", "stage_time_s", "kinetic_energy_J", "kinetic_ratio", "bed_height_m",
@@ -357,3 +358,13 @@ def test_interrupted_compaction_leaves_a_readable_run_file(specimen_run, small_c
     with h5py.File(path, "r") as h5:
         assert len(h5["deposition/snapshots"]) >= 2
     assert not (out / "summary.json").exists()
+
+
+@pytest.mark.parametrize("dt", [1e-3, 2e-2])
+def test_a_pour_that_blows_up_stops_before_the_strike_off_hides_it(small_cfg, tmp_path, dt):
+    """A step far above the stable one flings particles out of the mould within a few hundred
+    steps, fewer than the engine's check interval: the deposition's closing check stops the
+    run (otherwise the strike-off would remove them and a near-empty mould be 'compacted')."""
+    cfg = with_changes(small_cfg, {"numerics": {"time_step": {"policy": "fixed", "fixed_s": dt}}})
+    with pytest.raises(EngineHealthError, match="energy blow-up"):
+        run_specimen(cfg, SEED, tmp_path / "run")
