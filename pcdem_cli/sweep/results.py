@@ -50,6 +50,7 @@ def variant_rows(spec: SweepSpec, rows: list[dict]) -> list[dict]:
             values = np.array([r[m] for r in done if r[m] is not None], dtype=float)
             row[f"{m}_mean"] = float(values.mean()) if values.size else None
             row[f"{m}_sd"] = float(values.std(ddof=1)) if values.size > 1 else None
+            row[f"{m}_n"] = int(values.size)  # seeds that reached it (a stop may come first)
         out.append(row)
     return out
 
@@ -72,10 +73,12 @@ def markdown_report(spec: SweepSpec, rows: list[dict], per_variant: list[dict],
     table = [{**{k: r[k] for k in ("point", "variant", *spec.axes)},
               "specimens": f"{r['done']}/{r['done'] + r['failed']}" if r["failed"]
               else str(r["done"]),
-              **{m: _mean_sd(r[f"{m}_mean"], r[f"{m}_sd"]) for m in spec.metrics}}
+              **{m: _mean_sd(r[f"{m}_mean"], r[f"{m}_sd"], r[f"{m}_n"], r["done"])
+                 for m in spec.metrics}}
              for r in per_variant]
     lines = [f"# {title}", "", f"{len(per_variant)} variants × {spec.seeds} seed(s), mode "
-             f"{spec.mode}; metrics: mean ± s.d. over the finished seeds.", "",
+             f"{spec.mode}; metrics: mean ± s.d. over the finished seeds ('-': no finished seed "
+             "reached it, e.g. a stop criterion came first).", "",
              markdown(table)]
     failures = [r for r in rows if r["status"] != DONE]
     if failures:
@@ -86,10 +89,11 @@ def markdown_report(spec: SweepSpec, rows: list[dict], per_variant: list[dict],
     return "\n".join(lines)
 
 
-def _mean_sd(mean, sd) -> str:
+def _mean_sd(mean, sd, n: int, done: int) -> str:
     if mean is None:
         return "-"
-    return f"{mean:.4g}" if sd is None else f"{mean:.4g} ± {sd:.2g}"
+    text = f"{mean:.4g}" if sd is None else f"{mean:.4g} ± {sd:.2g}"
+    return text if n == done else f"{text} ({n} of {done})"
 
 
 def _write_parquet(path: Path, rows: list[dict]) -> bool:
