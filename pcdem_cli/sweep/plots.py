@@ -59,8 +59,21 @@ def _positions(spec, path, rows):
     return [labels.index(r[path]) for r in rows], labels
 
 
+_UNITS = {"_kg": "kg", "_MPa": "MPa", "_s": "s"}
+
+
 def _label(metric: str) -> str:
-    return metric.replace("stress_at_strain.", "stress at strain ").replace("_", " ")
+    """'stress_at_strain.0.10' -> 'stress at strain 0.10 (MPa)', 'dt_s' -> 'dt (s)'."""
+    if metric.startswith("stress_at_strain."):
+        return f"stress at strain {metric.split('.', 1)[1]} (MPa)"
+    for suffix, unit in _UNITS.items():
+        if metric.endswith(suffix):
+            return f"{metric[:-len(suffix)].replace('_', ' ')} ({unit})"
+    return metric.replace("_", " ")
+
+
+def _tick(value) -> str:
+    return f"{value:.3g}" if isinstance(value, float) else str(value)
 
 
 def plot_metrics(spec: SweepSpec, rows: list[dict], path: str, out: Path) -> None:
@@ -185,8 +198,8 @@ def plot_heatmaps(spec: SweepSpec, rows: list[dict], out: Path) -> None:
             if np.isfinite(grid[i, j]):
                 ax.text(j, i, f"{grid[i, j]:.3g}", ha="center", va="center", fontsize=7,
                         color="white")
-        ax.set_xticks(range(len(xs)), xs, rotation=20, fontsize=7)
-        ax.set_yticks(range(len(ys)), ys, fontsize=7)
+        ax.set_xticks(range(len(xs)), [_tick(x) for x in xs], rotation=20, fontsize=7)
+        ax.set_yticks(range(len(ys)), [_tick(y) for y in ys], fontsize=7)
         ax.set_xlabel(px)
         ax.set_ylabel(py)
         fig.colorbar(image, ax=ax, label=_label(metric))
