@@ -175,3 +175,13 @@ def test_the_variant_config_reproduces_with_pcdem_run(swept):
     assert config_hash(load_config(folder / "config.yaml")) == \
         json.loads((folder / "variant.json").read_text())["config_sha256"]
     assert "extends" not in data  # resolved: the file stands alone
+
+
+def test_parquet_holds_the_rows_of_sweep_csv_when_pyarrow_is_installed(swept):
+    pq = pytest.importorskip("pyarrow.parquet", reason="pyarrow is optional")
+    out, outcome = swept
+    assert "sweep.parquet" in outcome.written
+    table = pq.read_table(out / "sweep.parquet").to_pylist()
+    assert [(r["point"], r["seed"], r["status"]) for r in table] == [
+        (int(r["point"]), int(r["seed"]), r["status"]) for r in rows(out)]
+    assert table[0]["final_porosity"] == pytest.approx(float(rows(out)[0]["final_porosity"]))

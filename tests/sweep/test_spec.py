@@ -172,3 +172,17 @@ def test_shipped_example_sweeps_are_valid():
     for path in sorted((CONFIGS / "sweeps").glob("*.yaml")):
         spec = load_model(path, SweepSpec)
         assert build_variants(spec, path), path
+
+
+def test_a_variant_is_named_by_its_config_not_by_how_it_was_written(tmp_path, small_base):
+    """1e5 written as 100000 in the sweep, or set in a mix file that the sweep extends, is the
+    same config: the same hash, the same folder (so a rerun finds it)."""
+    _, (direct,) = variants_of(tmp_path, small_base, {K: [1e5]})
+    other = tmp_path / "other"
+    other.mkdir()
+    mix = other / "mix.yaml"
+    mix.write_text(f"extends: {small_base}\ncontact:\n  scaling_K: 100000\n", encoding="utf-8")
+    _, (via_file,) = variants_of(other, mix, {MU: [0.6]})  # 0.6 is the base's value too
+    assert via_file.sha256 == direct.sha256 and via_file.name == direct.sha256[:12]
+    _, (changed,) = variants_of(tmp_path, small_base, {K: [1.0001e5]})
+    assert changed.sha256 != direct.sha256
