@@ -1,38 +1,99 @@
 """The convergence check over several specimens: does the *mean* curve depend on the numerics?
 
 Usage: python benchmarks/convergence_seeds.py CONFIG [--seeds 1 2 3 4 5 6] [--out DIR]
-                                              [--reuse]
+                                              [--jobs 2] [--reuse] [--no-control]
 
-For each seed, runs `pcdem run CONFIG --check-convergence` with ``numerics.seed`` set (through a
-small config that extends CONFIG), then averages, per variant (default, half time step, half
-inertia scaling), the stress at strains 0.05 and 0.10 over the seeds that reached them, and
-prints the per-seed table and the relative change of the means with the seed-to-seed scatter.
-One specimen's curve is chaotic: any perturbation moves the steps of its rise, so the check that
-can converge is the one on the ensemble.
+For each seed (``numerics.seed`` = seed), deposits and strikes off one specimen and compacts
+copies of it, as ``pcdem run --check-convergence`` does: default numerics, half the time step,
+half the inertia scaling (its step shrinks by sqrt(2) with it), and, as a control, the default
+numerics on a copy whose positions are moved by 1e-9 m at random: that is no numerical change
+at all, so what it changes is the chaotic scatter of one specimen, the yardstick for the others.
+Per variant it prints the mean stress at strains 0.05, 0.10, 0.15 over the seeds that reached
+them, the change of the mean against the default with its standard error from the paired
+per-seed differences, and the same for the plate displacement at the pre-load (where the strain
+axis starts). Seeds run in ``--jobs`` processes, one Numba thread each; each seed's result is
+kept in ``OUT/seed_<s>.json`` (``--reuse`` reads it back instead of running).
 """
 
 import argparse
-import csv
+import copy
+import dataclasses
+import json
+import math
+import os
 import statistics
-import subprocess
-import sys
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-STRAINS = ("0.05", "0.10")
+STRAINS = ("0.05", "0.10", "0.15")
+PERTURBATION_M = 1e-9
+CONTROL = "perturbed 1e-9 m"
 
 
-def run_seed(config: Path, seed: int, out: Path, reuse: bool) -> list[dict]:
-    folder = out / f"seed_{seed}"
-    table = folder / "convergence.csv"
-    if not (reuse and table.is_file()):
-        folder.mkdir(parents=True, exist_ok=True)
-        cfg = folder / "config.yaml"
-        cfg.write_text(f"extends: {config.resolve()}\nnumerics:\n  seed: {seed}\n")
-        subprocess.run([sys.executable, "-m", "pcdem_cli", "run", str(cfg), "--out",
-                        str(folder), "--check-convergence", "--quiet"], check=True,
-                       capture_output=True)
-    with table.open() as fh:
-        return list(csv.DictReader(fh))
+def variants(numerics, control: bool) -> dict:
+    c = numerics.compaction
+    out = {"default": (c, False),
+           "half time step": (dataclasses.replace(c, dt_s=0.5 * c.dt_s), False),
+           "half inertia scaling": (dataclasses.replace(c, mass_scaling=0.5 * c.mass_scaling,
+                                                        dt_s=c.dt_s / math.sqrt(2.0)), False)}
+    if control:
+        out[CONTROL] = (c, True)
+    return out
+
+
+def run_seed(config: str, seed: int, control: bool) -> dict:
+    """Stress at STRAINS (MPa), pre-load displacement (mm) and steps of every variant."""
+    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+    import numba
+    import numpy as np
+
+    from pcdem_cli.analysis.press_curve import stress_at_strain
+    from pcdem_cli.config.loader import load_config
+    from pcdem_cli.protocols.specimen import compaction, deposition, strike_off
+    from pcdem_cli.protocols.specimen.convergence import MemoryRecord
+    from pcdem_cli.protocols.specimen.run import prepare, press_test, simulated_curve
+    from pcdem_cli.protocols.specimen.stage import RunContext
+
+    numba.set_num_threads(1)
+    cfg = load_config(config)
+    cfg = cfg.model_copy(update={"numerics": cfg.numerics.model_copy(update={"seed": seed})})
+    pop, numerics, _, sim = prepare(cfg, seed)
+    ctx = RunContext(sim, cfg, numerics, MemoryRecord())
+    deposition.run(ctx)
+    strike_off.run(ctx)
+    test = press_test(cfg)
+    rows = {}
+    for name, (stage, perturb) in variants(numerics, control).items():
+        twin = copy.deepcopy(sim)
+        if perturb:
+            rng = np.random.default_rng(seed)
+            twin.particles.position[:] += rng.normal(0.0, PERTURBATION_M,
+                                                     twin.particles.position.shape)
+        record = MemoryRecord()
+        result = compaction.run(RunContext(twin, cfg, dataclasses.replace(
+            numerics, compaction=stage), record), pop)
+        curve = simulated_curve(record.arrays(compaction.NAME), test)
+        row = {"dt_s": stage.dt_s, "mass_scaling": stage.mass_scaling, "steps": result["steps"],
+               "preload_displacement_mm": None if result["preload_displacement_m"] is None
+               else result["preload_displacement_m"] * 1e3}
+        for e in STRAINS:
+            value = stress_at_strain(curve, float(e))
+            row[f"stress_{e}_MPa"] = None if value is None else value * 1e-6
+        rows[name] = row
+    return {"seed": seed, "variants": rows}
+
+
+def _change(rows: list[dict], variant: str, key: str):
+    """(mean of the variant, change of the mean vs default, its s.e., n) over paired seeds."""
+    pairs = [(r["variants"]["default"][key], r["variants"][variant][key]) for r in rows
+             if variant in r["variants"] and r["variants"]["default"][key] is not None
+             and r["variants"][variant][key] is not None]
+    if len(pairs) < 2:
+        return None
+    base = statistics.mean(p[0] for p in pairs)
+    diffs = [p[1] - p[0] for p in pairs]
+    se = statistics.stdev(diffs) / math.sqrt(len(diffs))
+    return statistics.mean(p[1] for p in pairs), statistics.mean(diffs), se, base, len(pairs)
 
 
 def main() -> None:
@@ -40,33 +101,47 @@ def main() -> None:
     parser.add_argument("config", type=Path)
     parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5, 6])
     parser.add_argument("--out", type=Path, default=Path("results/convergence_seeds"))
+    parser.add_argument("--jobs", type=int, default=1, help="seeds run in parallel")
     parser.add_argument("--reuse", action="store_true")
+    parser.add_argument("--no-control", action="store_true", help="skip the perturbed copy")
     args = parser.parse_args()
-    values: dict[str, dict[str, list[float]]] = {}
-    print("| seed | variant | " + " | ".join(f"stress at {e} (MPa)" for e in STRAINS) + " |")
-    print("|---|---|" + "---|" * len(STRAINS))
-    for seed in args.seeds:
-        for row in run_seed(args.config, seed, args.out, args.reuse):
-            cells = [row[f"stress_{e}_MPa"] for e in STRAINS]
-            print(f"| {seed} | {row['variant']} | " + " | ".join(c or "-" for c in cells) + " |")
-            for e, c in zip(STRAINS, cells, strict=True):
-                if c:
-                    values.setdefault(row["variant"], {}).setdefault(e, []).append(float(c))
-    base = values["default"]
-    print("\n| variant | " + " | ".join(f"mean at {e} (change, s.d. over seeds)" for e in STRAINS)
-          + " |")
-    print("|---|" + "---|" * len(STRAINS))
-    for variant, by_strain in values.items():
+    args.out.mkdir(parents=True, exist_ok=True)
+    todo = [s for s in args.seeds
+            if not (args.reuse and (args.out / f"seed_{s}.json").is_file())]
+    with ProcessPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        futures = {s: pool.submit(run_seed, str(args.config.resolve()), s, not args.no_control)
+                   for s in todo}
+        for s, fut in futures.items():
+            (args.out / f"seed_{s}.json").write_text(json.dumps(fut.result(), indent=1))
+    rows = [json.loads((args.out / f"seed_{s}.json").read_text()) for s in args.seeds]
+    keys = [f"stress_{e}_MPa" for e in STRAINS] + ["preload_displacement_mm"]
+    print("| seed | variant | " + " | ".join(f"stress at {e} (MPa)" for e in STRAINS)
+          + " | pre-load at (mm) | steps |")
+    print("|---|---|" + "---|" * (len(STRAINS) + 2))
+    for r in rows:
+        for name, v in r["variants"].items():
+            cells = ["-" if v[k] is None else f"{v[k]:.4g}" for k in keys]
+            print(f"| {r['seed']} | {name} | " + " | ".join(cells) + f" | {v['steps']} |")
+    print("\nChange of the mean against the default (± s.e. of the paired per-seed differences"
+          "; pre-load displacement in mm):\n")
+    print("| variant | " + " | ".join(f"stress at {e}" for e in STRAINS) + " | pre-load at |")
+    print("|---|" + "---|" * (len(STRAINS) + 1))
+    for name in rows[0]["variants"]:
         cells = []
-        for e in STRAINS:
-            v = by_strain.get(e, [])
-            if len(v) < 2:
+        for k in keys:
+            c = _change(rows, name, k)
+            if c is None:
                 cells.append("-")
-                continue
-            mean, sd = statistics.mean(v), statistics.stdev(v)
-            change = (mean - statistics.mean(base[e])) / statistics.mean(base[e])
-            cells.append(f"{mean:.4f} ({change:+.1%}, s.d. {sd:.4f}, n {len(v)})")
-        print(f"| {variant} | " + " | ".join(cells) + " |")
+            elif k.startswith("stress") and name != "default":
+                mean, diff, se, base, n = c
+                cells.append(f"{mean:.4f} ({diff / base:+.0%} ± {se / base:.0%}, n {n})")
+            elif k.startswith("stress"):
+                cells.append(f"{c[0]:.4f} (n {c[4]})")
+            elif name != "default":
+                cells.append(f"{c[0]:.1f} ({c[1]:+.1f} ± {c[2]:.1f})")
+            else:
+                cells.append(f"{c[0]:.1f}")
+        print(f"| {name} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

@@ -11,7 +11,7 @@ and wall):
 
 - normal stiffness per contact: the Burgers element's tangent over one step,
   dF/du = 1/A (laws/burgers_step.py), on the LOAD and TENSION branches; k_n,inner where the
-  cores touch (CORE); the striction line's slope; tangential: k_t = V_u·B_kt;
+  cores touch (CORE); the unloading and striction lines' slopes; tangential: k_t = V_u·B_kt;
 - dashpots per contact: η_kn·V_u and η_mn·V_u (Kelvin, Maxwell), η_t·V_u (tangential).
 
 Printed margins (dt × the bound; a leapfrog is stable while the spring margin
@@ -85,6 +85,8 @@ def coefficients(sim, row, dt):
     k_k, e_k = vol * prm[B.B_KK], vol * prm[B.B_EK]
     if phase == B.Phase.CORE:
         k_n = prm[B.K_INNER]
+    elif phase == B.Phase.UNLOAD:  # the line from (u_max, F_B) to u_C = (1 - alpha)·u_max
+        k_n = abs(hist[B.F_ELEMENT]) / max(prm[B.ALPHA] * hist[B.U_MAX], 1e-30)
     elif phase == B.Phase.STRICTION:
         u_beta = hist[B.U_B] * (B.STRICTION_REFERENCE - prm[B.BETA]) / B.STRICTION_REFERENCE
         k_n = abs(hist[B.F_D]) / max(hist[B.U_D] - u_beta, 1e-30)

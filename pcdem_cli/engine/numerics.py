@@ -4,10 +4,21 @@ Time step
 ---------
 The leapfrog is stable for a linear spring k between masses of effective mass m_eff while
 omega dt < 2 with omega = sqrt(k / m_eff); a dashpot of ratio zeta = c / (2 sqrt(k m_eff))
-lowers the bound to 2/omega (sqrt(1 + zeta^2) - zeta). A dashpot alone (the paste laws) is
-stable while dt < 2 m_eff / c. The smallest effective mass of a pair is half the smallest
-inertial mass. The step used is ``safety_factor`` times the smallest of these bounds: the
-safety factor absorbs that a particle has several contacts in parallel.
+lowers the bound to 2/omega (sqrt(1 + zeta^2) - zeta). A dashpot alone (an explicit
+dashpot in parallel, as in the Kelvin-Voigt law) is stable while dt < 2 m_eff / c; a dashpot in
+series with a spring (the Burgers element, integrated implicitly) needs only the spring's bound
+(tests/engine/test_time_step.py). The smallest effective mass of a pair is half the smallest
+inertial mass. The step used is ``safety_factor`` times the smallest of these bounds.
+
+Contacts in parallel. A particle with z contacts of stiffness <= k on masses >= m has
+lambda_max(M^-1 K) <= 2 z k / m (Gershgorin), so the bound falls by sqrt(z) at most and a
+safety factor s holds for up to z = 1/s^2 such contacts (25 at the default 0.2; a chain, z = 2,
+is at 1/sqrt(2) of the pair bound, tests/engine/test_time_step.py). Measured on a G0.22
+compaction (benchmarks/stability_margin.py, every live contact linearised with its actual
+stiffness: cores where they touch, the Burgers element's tangent elsewhere, tangential
+springs, rotations): dt times the largest eigenvalue's bound is 0.30-0.34 of the stability
+limit at safety 0.2 (Gershgorin row sums: 0.49-0.60), with up to 11 contacts and 9 core
+contacts on one particle; several contacts in parallel do not make the default step unstable.
 
 Health
 ------
