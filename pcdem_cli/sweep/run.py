@@ -5,6 +5,7 @@ provenance), ``variants/<hash>/`` (one run folder per variant, as ``pcdem run`` 
 its resolved ``config.yaml``), the tables (``results``) and the figures (``plots``).
 """
 
+import hashlib
 import json
 import shutil
 import time
@@ -60,7 +61,8 @@ def run_sweep(spec_path: Path, out_dir: Path, workers: int, dask: str | None = N
     """``pool``: an already open ``execute.Pool`` (tests); otherwise one is opened."""
     started = time.perf_counter()
     spec, variants = load_sweep(spec_path)
-    vdir = out_dir / VARIANTS
+    # absolute: a worker of a remote Dask cluster need not share this process's directory
+    vdir = (out_dir / VARIANTS).resolve()
     _prepare_folders(spec_path, spec, variants, out_dir)
     tasks = [Task(vdir / v.name, v.config.model_dump(mode="json"), s)
              for v in variants for s in v.seeds(spec.seeds)
@@ -107,7 +109,9 @@ def _prepare_folders(spec_path: Path, spec: SweepSpec, variants: list[Variant],
     vdir.mkdir(parents=True, exist_ok=True)
     if spec_path.resolve() != (out_dir / "sweep.yaml").resolve():
         shutil.copyfile(spec_path, out_dir / "sweep.yaml")
-    listing = {"sweep": str(spec_path), "name": spec.name, "mode": spec.mode,
+    listing = {"sweep": str(spec_path),
+               "sweep_sha256": hashlib.sha256(spec_path.read_bytes()).hexdigest(),
+               "name": spec.name, "mode": spec.mode,
                "seeds": spec.seeds, "metrics": spec.metrics, "versions": versions(),
                "variants": [{"point": v.index, "variant": v.name, "values": v.point,
                              "config_sha256": v.sha256} for v in variants]}
