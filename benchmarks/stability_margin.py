@@ -25,7 +25,8 @@ dt·sqrt(λ_max)/2 < 1, an explicit dashpot alone while dt·λ_max(M⁻¹C)/2 < 
   dashpot is in series with the Maxwell spring, so its element's tangent 1/A <= k_mn is what
   the step sees (the spring margins above include it).
 
-Margins are linear in dt, so they are printed for the shipped step and for safety 0.1 (half).
+Margins are linear in dt, so they are printed for the config's step (safety 0.2 by default) and
+for half of it.
 Also printed: the coordination number, the state of the paste contacts, and, on a copy of the
 state advanced ``--reversal-steps`` steps one at a time at dt and at dt/2 over the same simulated
 time, how often a loaded paste contact reverses (u decreases) and, alpha being 0, loses its
@@ -204,9 +205,12 @@ def reversal_rates(sim, steps: int) -> dict:
     return out
 
 
-def report(label, sim, dt_shipped, pair_limit_s, reversal_steps):
+def report(label, sim, dt_run, pair_limit_s, reversal_steps):
+    """dt_run: the run's step, safety s = dt_run / pair_limit_s; also printed at half of it."""
     lines = [f"## {label}"]
-    for name, dt in (("shipped (safety 0.2)", dt_shipped), ("safety 0.1", 0.5 * dt_shipped)):
+    safety = dt_run / pair_limit_s
+    for name, dt in ((f"safety {safety:.2g}", dt_run), (f"safety {0.5 * safety:.2g}",
+                                                         0.5 * dt_run)):
         mg = margins(sim, dt, pair_limit_s)
         s, d = mg["spring"], mg["dashpot"]
         lines.append(
