@@ -27,7 +27,8 @@ class TimeStepConfig(StrictModel):
         gt=0.0,
         le=1.0,
         description="fraction of the stable step of the stiffest pair on the lightest particle "
-        "(0.3 blew up the dense end of a G0.22 compaction: a particle has several contacts)",
+        "(covers up to 1/s² such contacts on one particle; at 0.3 a G0.22 compaction stops on "
+        "the energy check at strain 0.05 although linearly stable: docs/run.md, Convergence)",
     )
     fixed_s: Positive | None = Field(None, description="the step when policy is 'fixed'")
 
