@@ -30,7 +30,8 @@ for half of it.
 Also printed: the coordination number, the state of the paste contacts, and, on a copy of the
 state advanced ``--reversal-steps`` steps one at a time at dt and at dt/2 over the same simulated
 time, how often a loaded paste contact reverses (u decreases) and, alpha being 0, loses its
-whole force (LOAD → fresh TENSION element); a diagnostic, not a kernel (numpy on the contact
+whole force (LOAD → fresh TENSION element), and how often touching cores part (CORE → a fresh
+element, the paste force they carried lost); a diagnostic, not a kernel (numpy on the contact
 list).
 """
 
@@ -180,6 +181,7 @@ def reversal_rates(sim, steps: int) -> dict:
         twin.dt = sim.dt * factor
         n_steps = int(round(steps / factor))
         resets, loaded_contact_steps, force_lost = 0, 0, 0.0
+        core_exits, core_contact_steps = 0, 0
         for _ in range(n_steps):
             before_rebuilds = twin.rebuilds
             state0 = twin.history[:, B.STATE].copy()
@@ -194,6 +196,12 @@ def reversal_rates(sim, steps: int) -> dict:
             wlost = ((wstate0 == B.Phase.LOAD) & (wstate1 != B.Phase.LOAD)
                      & (wstate1 != B.Phase.CORE))
             resets += int(lost.sum() + wlost.sum())
+            # cores parting: alpha = 0 sends a CORE contact straight to a fresh tensile element
+            exit_ = (state0 == B.Phase.CORE) & (state1 != B.Phase.CORE)
+            wexit = (wstate0 == B.Phase.CORE) & (wstate1 != B.Phase.CORE)
+            core_exits += int(exit_.sum() + wexit.sum())
+            core_contact_steps += int((state0 == B.Phase.CORE).sum()
+                                      + (wstate0 == B.Phase.CORE).sum())
             force_lost += float(fn0[lost].sum() + wfn0[wlost].sum())
             loaded_contact_steps += int((state0 == B.Phase.LOAD).sum()
                                         + (wstate0 == B.Phase.LOAD).sum())
@@ -201,7 +209,9 @@ def reversal_rates(sim, steps: int) -> dict:
         loaded = loaded_contact_steps * twin.dt / duration  # mean loaded contacts
         out[label] = {"resets_per_contact_per_s": resets / max(loaded, 1e-30) / duration,
                       "mean_loaded_contacts": loaded,
-                      "force_lost_N_per_s": force_lost / duration}
+                      "force_lost_N_per_s": force_lost / duration,
+                      "core_exits_per_contact_per_s": core_exits
+                      / max(core_contact_steps * twin.dt / duration, 1e-30) / duration}
     return out
 
 
@@ -225,7 +235,8 @@ def report(label, sim, dt_run, pair_limit_s, reversal_steps):
         lines.append("reversals of loaded paste contacts (force reset to 0): " + "; ".join(
             f"{k}: {v['resets_per_contact_per_s']:.3g} /contact/s over "
             f"{v['mean_loaded_contacts']:.1f} loaded contacts, {v['force_lost_N_per_s']:.3g} N/s "
-            f"lost" for k, v in rr.items()))
+            f"lost, cores parting {v['core_exits_per_contact_per_s']:.3g} /core contact/s"
+            for k, v in rr.items()))
     print("\n".join(lines), flush=True)
 
 
