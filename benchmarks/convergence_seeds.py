@@ -1,7 +1,7 @@
 """The convergence check over several specimens: does the *mean* curve depend on the numerics?
 
 Usage: python benchmarks/convergence_seeds.py CONFIG [--seeds 1 2 3 4 5 6] [--out DIR]
-                                              [--jobs 2] [--reuse] [--no-control]
+                                              [--jobs 2] [--reuse] [--no-control] [--quarter]
 
 For each seed (``numerics.seed`` = seed), deposits and strikes off one specimen and compacts
 copies of it, as ``pcdem run --check-convergence`` does: default numerics, half the time step,
@@ -11,8 +11,10 @@ at all, so what it changes is the chaotic scatter of one specimen, the yardstick
 Per variant it prints the mean stress at strains 0.05, 0.10, 0.15 over the seeds that reached
 them, the change of the mean against the default with its standard error from the paired
 per-seed differences, and the same for the plate displacement at the pre-load (where the strain
-axis starts). Seeds run in ``--jobs`` processes, one Numba thread each; each seed's result is
-kept in ``OUT/seed_<s>.json`` (``--reuse`` reads it back instead of running).
+axis starts) and for the mean plate load over the compaction's 10-14 s (``APPROACH_WINDOW_S``,
+the plate approaching the bed; a G0.22 bed reaches the pre-load after 13-23 s). ``--quarter``
+adds a quarter of the time step. Seeds run in ``--jobs`` processes, one Numba thread each; each
+seed's result is kept in ``OUT/seed_<s>.json`` (``--reuse`` reads it back instead of running).
 """
 
 import argparse
@@ -28,20 +30,23 @@ from pathlib import Path
 STRAINS = ("0.05", "0.10", "0.15")
 PERTURBATION_M = 1e-9
 CONTROL = "perturbed 1e-9 m"
+APPROACH_WINDOW_S = (10.0, 14.0)
 
 
-def variants(numerics, control: bool) -> dict:
+def variants(numerics, control: bool, quarter: bool = False) -> dict:
     c = numerics.compaction
     out = {"default": (c, False),
            "half time step": (dataclasses.replace(c, dt_s=0.5 * c.dt_s), False),
            "half inertia scaling": (dataclasses.replace(c, mass_scaling=0.5 * c.mass_scaling,
                                                         dt_s=c.dt_s / math.sqrt(2.0)), False)}
+    if quarter:
+        out["quarter time step"] = (dataclasses.replace(c, dt_s=0.25 * c.dt_s), False)
     if control:
         out[CONTROL] = (c, True)
     return out
 
 
-def run_seed(config: str, seed: int, control: bool) -> dict:
+def run_seed(config: str, seed: int, control: bool, quarter: bool = False) -> dict:
     """Stress at STRAINS (MPa), pre-load displacement (mm) and steps of every variant."""
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     import numba
@@ -63,7 +68,7 @@ def run_seed(config: str, seed: int, control: bool) -> dict:
     strike_off.run(ctx)
     test = press_test(cfg)
     rows = {}
-    for name, (stage, perturb) in variants(numerics, control).items():
+    for name, (stage, perturb) in variants(numerics, control, quarter).items():
         twin = copy.deepcopy(sim)
         if perturb:
             rng = np.random.default_rng(seed)
@@ -72,8 +77,13 @@ def run_seed(config: str, seed: int, control: bool) -> dict:
         record = MemoryRecord()
         result = compaction.run(RunContext(twin, cfg, dataclasses.replace(
             numerics, compaction=stage), record), pop)
-        curve = simulated_curve(record.arrays(compaction.NAME), test)
-        row = {"dt_s": stage.dt_s, "mass_scaling": stage.mass_scaling, "steps": result["steps"],
+        series = record.arrays(compaction.NAME)
+        curve = simulated_curve(series, test)
+        t = series["stage_time_s"]
+        window = (t >= APPROACH_WINDOW_S[0]) & (t < APPROACH_WINDOW_S[1])
+        row = {"approach_load_N": float(series["load_N"][window].mean())
+               if window.any() else None,
+               "dt_s": stage.dt_s, "mass_scaling": stage.mass_scaling, "steps": result["steps"],
                "preload_displacement_mm": None if result["preload_displacement_m"] is None
                else result["preload_displacement_m"] * 1e3}
         for e in STRAINS:
@@ -85,9 +95,9 @@ def run_seed(config: str, seed: int, control: bool) -> dict:
 
 def _change(rows: list[dict], variant: str, key: str):
     """(mean of the variant, change of the mean vs default, its s.e., n) over paired seeds."""
-    pairs = [(r["variants"]["default"][key], r["variants"][variant][key]) for r in rows
-             if variant in r["variants"] and r["variants"]["default"][key] is not None
-             and r["variants"][variant][key] is not None]
+    pairs = [(r["variants"]["default"].get(key), r["variants"][variant].get(key)) for r in rows
+             if variant in r["variants"] and r["variants"]["default"].get(key) is not None
+             and r["variants"][variant].get(key) is not None]
     if len(pairs) < 2:
         return None
     base = statistics.mean(p[0] for p in pairs)
@@ -104,39 +114,41 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=1, help="seeds run in parallel")
     parser.add_argument("--reuse", action="store_true")
     parser.add_argument("--no-control", action="store_true", help="skip the perturbed copy")
+    parser.add_argument("--quarter", action="store_true", help="add a quarter time step")
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     todo = [s for s in args.seeds
             if not (args.reuse and (args.out / f"seed_{s}.json").is_file())]
     with ProcessPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        futures = {s: pool.submit(run_seed, str(args.config.resolve()), s, not args.no_control)
-                   for s in todo}
+        futures = {s: pool.submit(run_seed, str(args.config.resolve()), s, not args.no_control,
+                                  args.quarter) for s in todo}
         for s, fut in futures.items():
             (args.out / f"seed_{s}.json").write_text(json.dumps(fut.result(), indent=1))
     rows = [json.loads((args.out / f"seed_{s}.json").read_text()) for s in args.seeds]
-    keys = [f"stress_{e}_MPa" for e in STRAINS] + ["preload_displacement_mm"]
+    keys = [f"stress_{e}_MPa" for e in STRAINS] + ["preload_displacement_mm", "approach_load_N"]
     print("| seed | variant | " + " | ".join(f"stress at {e} (MPa)" for e in STRAINS)
-          + " | pre-load at (mm) | steps |")
-    print("|---|---|" + "---|" * (len(STRAINS) + 2))
+          + " | pre-load at (mm) | approach load (N) | steps |")
+    print("|---|---|" + "---|" * (len(STRAINS) + 3))
     for r in rows:
         for name, v in r["variants"].items():
-            cells = ["-" if v[k] is None else f"{v[k]:.4g}" for k in keys]
+            cells = ["-" if v.get(k) is None else f"{v[k]:.4g}" for k in keys]
             print(f"| {r['seed']} | {name} | " + " | ".join(cells) + f" | {v['steps']} |")
     print("\nChange of the mean against the default (± s.e. of the paired per-seed differences"
           "; pre-load displacement in mm):\n")
-    print("| variant | " + " | ".join(f"stress at {e}" for e in STRAINS) + " | pre-load at |")
-    print("|---|" + "---|" * (len(STRAINS) + 1))
+    print("| variant | " + " | ".join(f"stress at {e}" for e in STRAINS)
+          + " | pre-load at | approach load (N) |")
+    print("|---|" + "---|" * (len(STRAINS) + 2))
     for name in rows[0]["variants"]:
         cells = []
         for k in keys:
             c = _change(rows, name, k)
             if c is None:
                 cells.append("-")
-            elif k.startswith("stress") and name != "default":
+            elif k != "preload_displacement_mm" and name != "default":
                 mean, diff, se, base, n = c
-                cells.append(f"{mean:.4f} ({diff / base:+.0%} ± {se / base:.0%}, n {n})")
-            elif k.startswith("stress"):
-                cells.append(f"{c[0]:.4f} (n {c[4]})")
+                cells.append(f"{mean:.4g} ({diff / base:+.0%} ± {se / base:.0%}, n {n})")
+            elif k != "preload_displacement_mm":
+                cells.append(f"{c[0]:.4g} (n {c[4]})")
             elif name != "default":
                 cells.append(f"{c[0]:.1f} ({c[1]:+.1f} ± {c[2]:.1f})")
             else:
