@@ -111,6 +111,8 @@ class ContactConfig(StrictModel):
     @field_validator("effects")
     @classmethod
     def _validate_effects(cls, value: dict[str, Any]) -> dict[str, Any]:
+        if not value:  # the default: no registry needed (an effect module may be importing us)
+            return value
         # Imported here: the effect registry lives with the laws, the schema of each effect too.
         from pcdem_cli.laws.effects.chain import effect_names, get_effect
 

@@ -12,6 +12,9 @@ from pcdem_cli.config.types import Positive, StrictModel
 NAME = "normal_dashpot"
 HISTORY: tuple[str, ...] = ()
 PARAMS = ("c_n",)
+SIGNATURE = {"rate": "linear", "phase": "approach and separation",
+             "range": "while the paste layers overlap", "mix": "none (numerical damping)"}
+APPLIES_TO = ("two_sphere", "specimen")
 
 
 class Params(StrictModel):

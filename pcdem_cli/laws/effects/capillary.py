@@ -1,0 +1,46 @@
+"""Capillary adhesion of the paste bridge: F_n −= 4π·R*·γ while the layers overlap.
+
+The water meniscus of a wet bridge pulls the spheres together with the classic contact value
+4π R* γ cos θ (Derjaguin, R* = R_i R_j/(R_i + R_j) of the outer radii: 2πRγ for two equal
+spheres, 4πRγ for a sphere on a wall, where R_j → ∞), whatever
+the speed and whichever way they move: a rate-independent attraction, a tension offset that
+shows most at slow speeds, where the viscous forces are small.
+"""
+
+import math
+
+from numba import njit
+from pydantic import Field
+
+from pcdem_cli.config.types import Positive, StrictModel
+
+NAME = "capillary"
+HISTORY: tuple[str, ...] = ()
+PARAMS = ("gamma",)
+SIGNATURE = {"rate": "independent", "phase": "attraction in approach and separation alike",
+             "range": "while the paste layers overlap", "mix": "water content (w/c)"}
+APPLIES_TO = ("two_sphere", "specimen")
+
+
+class Params(StrictModel):
+    surface_tension_N_per_m: Positive = Field(description="γ cos θ of the meniscus (N/m); "
+                                              "water 0.072")
+
+
+def pack(p: Params) -> list[float]:
+    return [p.surface_tension_N_per_m]
+
+
+@njit(cache=True)
+def reach(t_i, t_j, params):
+    return 0.0
+
+
+@njit(cache=True)
+def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
+          fn, ftx, fty, ftz, params, hist):  # fmt: skip
+    if u > 0.0:
+        a, b = r_i + t_i, r_j + t_j
+        r_star = a if wall else a * b / (a + b)
+        fn -= 4.0 * math.pi * r_star * params[0]
+    return fn, ftx, fty, ftz

@@ -1,0 +1,49 @@
+"""Shear-thinning paste: a power-law viscous term, F_n += B·V_u·sign(u̇)·(|u̇|/v_ref)^n.
+
+The Burger law's dashpots are Newtonian (force ∝ rate). A cement paste thins with the shear
+rate: its force grows as rate^n with n < 1, so against a Newtonian fit it is too weak at fast
+speeds and too strong at slow ones. B is the force per paste volume at the reference speed
+v_ref = 1 mm/s (about the 50 mm/min of the two-sphere test), so B and n are fitted apart.
+"""
+
+import math
+
+from numba import njit
+from pydantic import Field
+
+from pcdem_cli.config.types import Positive, StrictModel
+from pcdem_cli.laws.geometry import paste_overlap_volume
+
+NAME = "shear_thinning"
+HISTORY: tuple[str, ...] = ()
+PARAMS = ("coefficient", "exponent")
+SIGNATURE = {"rate": "power law, exponent below 1", "phase": "approach and separation",
+             "range": "while the paste layers overlap", "mix": "paste rheology (w/c, additives)"}
+APPLIES_TO = ("two_sphere", "specimen")
+REFERENCE_SPEED_M_PER_S = 1.0e-3
+
+
+class Params(StrictModel):
+    coefficient_N_per_m3: Positive = Field(description="B: force per paste volume overlapped at "
+                                           "the reference speed 1 mm/s (N/m³)")
+    exponent: float = Field(0.5, gt=0.0, le=1.0, description="n: 1 is Newtonian, below 1 "
+                            "thins")
+
+
+def pack(p: Params) -> list[float]:
+    return [p.coefficient_N_per_m3, p.exponent]
+
+
+@njit(cache=True)
+def reach(t_i, t_j, params):
+    return 0.0
+
+
+@njit(cache=True)
+def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
+          fn, ftx, fty, ftz, params, hist):  # fmt: skip
+    if u > 0.0 and u_dot != 0.0:
+        v_u = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
+        rate = (abs(u_dot) / REFERENCE_SPEED_M_PER_S) ** params[1]
+        fn += params[0] * v_u * math.copysign(rate, u_dot)
+    return fn, ftx, fty, ftz
