@@ -53,11 +53,14 @@ def packed_row(params: dict[str, float], template: np.ndarray) -> np.ndarray:
     return row
 
 
-def model_force(params, curve: TwoSphereCurve, setup: TwoSphereSetup, template) -> np.ndarray:
-    """The law's force at every measured sample of ``curve``."""
+def model_force(params, curve: TwoSphereCurve, setup: TwoSphereSetup, template,
+                effects=None) -> np.ndarray:
+    """The law's force at every measured sample of ``curve`` (``effects``: a packed effect
+    row, none by default)."""
     time, overlap, first = imposed_history(setup, curve)
     row = packed_row(params, template)
-    force = burger_response(time, overlap, setup.core_radius_m, setup.paste_thickness_m, row)
+    force = burger_response(time, overlap, setup.core_radius_m, setup.paste_thickness_m, row,
+                            effects)
     return force[first:]
 
 

@@ -1,0 +1,72 @@
+"""The candidate effects of a diagnosis: which parameters are fitted, in which bounds.
+
+Every effect of ``laws.effects.chain`` that applies to the experiment is a candidate; this file
+only says how to fit it (the physics is in the effect's module). Magnitudes are fitted as
+log10 over wide bounds (they span decades); shape parameters as they are.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..laws.effects import chain
+
+
+@dataclass(frozen=True)
+class FittedField:
+    name: str  # the Params field
+    lower: float  # bounds of the fitted coordinate (log10 of the value if log)
+    upper: float
+    log: bool = True
+
+    def value(self, x: float) -> float:
+        return float(10.0**x) if self.log else float(x)
+
+    def coordinate(self, value: float) -> float:
+        return float(np.log10(value)) if self.log else float(value)
+
+
+@dataclass(frozen=True)
+class Candidate:
+    effect: str
+    fitted: tuple[FittedField, ...]
+    fixed: dict = field(default_factory=dict)
+
+    def fields(self, x) -> dict:
+        """The effect's Params fields for the fitted coordinates ``x``."""
+        return {**self.fixed, **{f.name: f.value(v) for f, v in zip(self.fitted, x, strict=True)}}
+
+    def row(self, x) -> np.ndarray:
+        effect = chain.get_effect(self.effect)
+        return chain.pack_effects({self.effect: effect.Params.model_validate(self.fields(x))})
+
+    @property
+    def lower(self) -> np.ndarray:
+        return np.array([f.lower for f in self.fitted])
+
+    @property
+    def upper(self) -> np.ndarray:
+        return np.array([f.upper for f in self.fitted])
+
+    def starts(self) -> list[np.ndarray]:
+        """Starting coordinates: each magnitude at a quarter, half and three quarters of its
+        range (the fit from the no-effect optimum must not hinge on one guess)."""
+        return [self.lower + q * (self.upper - self.lower) for q in (0.25, 0.5, 0.75)]
+
+
+#: how each effect is fitted at the contact level (forces of the two-sphere test: µN to mN)
+TWO_SPHERE = {
+    "paste_yield": Candidate("paste_yield", (FittedField("yield_base_N_per_m3", -1.0, 7.0),)),
+    "shear_thinning": Candidate("shear_thinning", (
+        FittedField("coefficient_N_per_m3", -1.0, 7.0),
+        FittedField("exponent", 0.1, 0.9, log=False))),
+    "capillary": Candidate("capillary", (FittedField("surface_tension_N_per_m", -8.0, 0.0),)),
+    "normal_dashpot": Candidate("normal_dashpot", (
+        FittedField("coefficient_N_s_per_m", -6.0, 2.0),)),
+}
+
+
+def two_sphere_candidates() -> list[Candidate]:
+    """Every registered effect that applies to the two-sphere test (a contract test checks
+    that each has a fitting spec here)."""
+    return [TWO_SPHERE[e.NAME] for e in chain.EFFECTS if "two_sphere" in e.APPLIES_TO]

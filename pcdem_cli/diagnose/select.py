@@ -1,0 +1,55 @@
+"""Scoring candidates on data they were not fitted to, and the decision.
+
+gap = the mean over curves of rms(measured − model) / the curve's largest |F| (0 is perfect;
+the noise alone gives about noise/peak). Each candidate is fitted on the fit curves (Burger
+parameters and the effect's together) and scored on the held-out ones. It is named only if
+
+1. on the fit curves it beats "no effect" by more than its extra parameters buy: the Bayesian
+   information criterion n·ln(SS/n) + k·ln(n) drops by more than ``MIN_BIC_DROP``;
+2. on the held-out curves its gap is at most ``MAX_HELDOUT_RATIO`` of the no-effect gap; and
+3. there is a gap to explain: the no-effect held-out gap exceeds ``MIN_GAP_OVER_NOISE`` × the
+   noise level.
+
+Among the candidates that pass, the smallest held-out gap wins (within 2 %: fewer parameters).
+Otherwise no single candidate explains the gap and none is named.
+"""
+
+import math
+
+import numpy as np
+
+MIN_BIC_DROP = 10.0  # "very strong" evidence on the usual scale
+MAX_HELDOUT_RATIO = 0.9
+MIN_GAP_OVER_NOISE = 1.5
+TIE = 0.02
+
+
+def gap(curves, forces) -> float:
+    return float(np.mean([np.sqrt(np.mean((c.force_N - f) ** 2)) / np.abs(c.force_N).max()
+                          for c, f in zip(curves, forces, strict=True)]))
+
+
+def bic(cost: float, n: int, k: int) -> float:
+    return n * math.log(2.0 * cost / n) + k * math.log(n)
+
+
+def decide(rows: list[dict], base_bic: float, base_gap_heldout: float, noise: float):
+    """Mark each candidate row with ``passes`` and ``decision``; return the named effect."""
+    for row in rows:
+        checks = {"bic": row["bic"] - base_bic < -MIN_BIC_DROP,
+                  "heldout": row["gap_heldout_after"] <= MAX_HELDOUT_RATIO * base_gap_heldout,
+                  "gap_to_explain": base_gap_heldout > MIN_GAP_OVER_NOISE * noise}
+        row["passes"] = all(checks.values())
+        failed = [k for k, ok in checks.items() if not ok]
+        row["decision"] = "passes" if row["passes"] else "rejected: " + ", ".join(
+            {"bic": "no better than its extra parameters allow on the fit data",
+             "heldout": "does not shrink the held-out gap",
+             "gap_to_explain": "the held-out gap is within the noise"}[k] for k in failed)
+    passing = sorted((r for r in rows if r["passes"]), key=lambda r: r["gap_heldout_after"])
+    if not passing:
+        return None
+    best = passing[0]
+    ties = [r for r in passing if r["gap_heldout_after"] <= best["gap_heldout_after"] * (1 + TIE)]
+    winner = min(ties, key=lambda r: (len(r["params"]), r["gap_heldout_after"]))
+    winner["decision"] = "named"
+    return winner["effect"]
