@@ -1,4 +1,5 @@
-"""`pcdem synth shyshko`: measured-like two-sphere data from an independent physical model."""
+"""`pcdem synth shyshko`: measured-like two-sphere data, from an independent physical model or
+from pcdem's own law with chosen effects hidden in it."""
 
 import json
 from pathlib import Path
@@ -18,17 +19,40 @@ def register(app: typer.Typer) -> None:
 def shyshko(
     out: Path = typer.Option(Path("results/shyshko_reference"), "--out", help="output folder"),
     seed: int = typer.Option(2016, "--seed", help="seed of the measurement noise"),
+    model: str = typer.Option("squeeze_flow", "--model", help="squeeze_flow: the independent "
+                              "Bingham bridge model; pcdem: pcdem's own Burger law (Table 2) "
+                              "with the --effect terms on"),
+    effect: list[str] = typer.Option([], "--effect", help="NAME=VALUE (its first parameter) or "
+                                     "NAME.FIELD=VALUE, repeatable; implies --model pcdem"),
+    noise: float = typer.Option(0.01, "--noise", min=0.0, help="--model pcdem: noise s.d. as "
+                                "a fraction of each curve's peak force"),
 ) -> None:
-    """Two-sphere test (paper §5) on a Bingham squeeze-flow bridge: CSV, recipe and plot."""
+    """Two-sphere test (paper §5) data: CSV, recipe and plot.
+
+    By default from the independent squeeze-flow model; with ``--model pcdem`` or
+    ``--effect`` from pcdem's own law with chosen effects hidden in it (what the diagnosis is
+    tested on), on the same separation histories."""
     from ..analysis.two_sphere_plot import plot_two_sphere
+    from ..errors import UserError
     from ..io.two_sphere_csv import write_two_sphere
     from ..synth.shyshko_reference import ReferenceRecipe, make_reference
 
-    recipe = ReferenceRecipe(seed=seed)
-    data = make_reference(recipe)
+    if model not in ("squeeze_flow", "pcdem"):
+        raise UserError(f"--model {model!r}: allowed squeeze_flow, pcdem")
+    if effect or model == "pcdem":
+        from ..synth.two_sphere_model import ModelRecipe, make_model_data, parse_effects
+
+        recipe = ModelRecipe(effects=parse_effects(effect), noise_fraction=noise, seed=seed)
+        data = make_model_data(recipe, make_reference(ReferenceRecipe()))
+        meta = {"model": "pcdem", "recipe": recipe.describe(), "versions": versions()}
+        title = "pcdem model" + (f" + {', '.join(recipe.effects)}" if recipe.effects else "")
+    else:
+        reference = ReferenceRecipe(seed=seed)
+        data = make_reference(reference)
+        meta = {"model": "squeeze_flow", "recipe": reference.describe(), "versions": versions()}
+        title = "Reference two-sphere data (squeeze flow)"
     out.mkdir(parents=True, exist_ok=True)
     write_two_sphere(data, out / "shyshko_reference.csv")
-    meta = {"model": "squeeze_flow", "recipe": recipe.describe(), "versions": versions()}
     (out / "recipe.json").write_text(json.dumps(meta, indent=2), encoding="utf-8")
-    plot_two_sphere(data, out / "shyshko_reference.png", "Reference two-sphere data (squeeze flow)")
+    plot_two_sphere(data, out / "shyshko_reference.png", title)
     typer.echo(f"wrote {out}/shyshko_reference.csv, recipe.json, shyshko_reference.png")

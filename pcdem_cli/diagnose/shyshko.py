@@ -52,11 +52,11 @@ def choose_speeds(data: TwoSphereData, fit_speeds: list[float] | None):
     fit = sorted(fit_speeds or [speeds[0], speeds[-1]], reverse=True)
     missing = [s for s in fit if s not in data.curves]
     if missing:
-        raise UserError(f"{data.source}: --fit-speeds {', '.join(f'{s:g}' for s in missing)} "
+        raise UserError(f"{data.source}: --fit-speed {', '.join(f'{s:g}' for s in missing)} "
                         f"not in the data; speeds present: {', '.join(f'{s:g}' for s in speeds)}")
     held = [s for s in speeds if s not in fit]
     if not held:
-        raise UserError(f"{data.source}: --fit-speeds leaves no speed to judge on")
+        raise UserError(f"{data.source}: --fit-speed leaves no speed to judge on")
     return fit, held
 
 

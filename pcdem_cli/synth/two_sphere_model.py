@@ -10,6 +10,7 @@ curve's largest |F|. It is what the diagnosis is tested on: data in which an eff
 from dataclasses import dataclass, field
 
 import numpy as np
+from pydantic import ValidationError
 
 from ..calibrate.burger_fit import model_force
 from ..calibrate.shyshko import TABLE2
@@ -38,8 +39,9 @@ def packed_effects(effects: dict) -> np.ndarray:
     """The chain row of ``{name: fields}``; unknown names or fields are user errors."""
     try:
         contact = ContactConfig(effects=effects)
-    except ValueError as err:
-        raise UserError(f"--effect: {str(err).splitlines()[-1].strip()}") from None
+    except ValidationError as err:
+        raise UserError([f"--effect: {e['msg'].removeprefix('Value error, ')}"
+                         for e in err.errors()]) from None
     return chain.pack_effects(contact.effects)
 
 

@@ -1,0 +1,198 @@
+"""Files of a diagnosis: ``diagnosis.json``, the contact config with the named effect on,
+tables, the residual map, the candidate ranking, the curves before and after, ``report.md``."""
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+
+from ..analysis.tables import markdown, write_csv  # noqa: E402
+from ..provenance import versions  # noqa: E402
+from ..units import MM  # noqa: E402
+from . import select  # noqa: E402
+from .shyshko import Diagnosis  # noqa: E402
+
+MICRO = 1e6
+
+
+def write_diagnosis(d: Diagnosis, out: Path, data_label: str) -> list[str]:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "diagnosis.json").write_text(json.dumps(summary(d, data_label), indent=2) + "\n",
+                                        encoding="utf-8")
+    (out / "diagnosed_contact.yaml").write_text(contact_yaml(d, data_label), encoding="utf-8")
+    write_csv(out / "candidates.csv", _candidate_rows(d))
+    write_csv(out / "disagreement.csv", d.disagreement_rows)
+    plot_residual_map(d, out / "residual_map.png")
+    plot_candidates(d, out / "candidates.png")
+    plot_curves(d, out / "curves.png")
+    (out / "report.md").write_text(report(d, data_label), encoding="utf-8")
+    return ["diagnosis.json", "diagnosed_contact.yaml", "candidates.csv", "disagreement.csv",
+            "residual_map.png", "candidates.png", "curves.png", "report.md"]
+
+
+def summary(d: Diagnosis, data_label: str) -> dict:
+    return {
+        "data": data_label,
+        "experiment": "two_sphere",
+        "fit_speeds_mm_per_min": d.fit_speeds,
+        "heldout_speeds_mm_per_min": d.heldout_speeds,
+        "noise_of_peak": d.noise,
+        "disagreements": d.disagreements,
+        "candidates": [{k: r[k] for k in ("effect", "params", "gap_fit_before", "gap_fit_after",
+                                          "gap_heldout_before", "gap_heldout_after", "score",
+                                          "decision")} for r in d.candidates],
+        "named_effect": d.named_effect,
+        "gap_before": d.gap_before,
+        "gap_after": d.gap_after,
+        "r2": {name: {f"{s:g}": v for s, v in by_speed.items()}
+               for name, by_speed in d.r2.items()},
+        "burger_no_effect": d.base.burger,
+        "burger_with_named_effect": None if d.named_effect is None
+        else d.fits[d.named_effect].burger,
+        "rules": {"min_bic_drop": select.MIN_BIC_DROP,
+                  "max_heldout_ratio": select.MAX_HELDOUT_RATIO,
+                  "min_gap_over_noise": select.MIN_GAP_OVER_NOISE},
+        "mapping": d.setup.describe(),
+        "versions": versions(),
+    }
+
+
+def contact_yaml(d: Diagnosis, data_label: str) -> str:
+    """The ``contact:`` block to extend from: the law refitted with the named effect on (or
+    the law alone when none is named)."""
+    fit = d.base if d.named_effect is None else d.fits[d.named_effect]
+    contact = {"scaling_K": 1.0, "burger": fit.burger}
+    if d.named_effect is not None:
+        contact["effects"] = {d.named_effect: fit.effect_fields}
+    head = (f"# Contact law diagnosed by 'pcdem diagnose shyshko' on {data_label}\n"
+            f"# named effect: {d.named_effect or 'none'}; values absolute (K = 1, the paste of "
+            "the test)\n")
+    return head + yaml.safe_dump({"contact": contact}, sort_keys=False)
+
+
+def _candidate_rows(d: Diagnosis) -> list[dict]:
+    return [{"effect": r["effect"], "params": json.dumps(r["params"]),
+             "gap_fit_before": r["gap_fit_before"], "gap_fit_after": r["gap_fit_after"],
+             "gap_heldout_before": r["gap_heldout_before"],
+             "gap_heldout_after": r["gap_heldout_after"], "delta_bic": r["score"],
+             "decision": r["decision"]} for r in d.candidates]
+
+
+def plot_residual_map(d: Diagnosis, path: Path) -> None:
+    speeds = d.data.speeds()
+    model = d.model(None)
+    fig, axes = plt.subplots(len(speeds), 1, figsize=(7.0, 1.7 * len(speeds) + 0.6),
+                             sharex=True, constrained_layout=True)
+    for ax, speed in zip(np.atleast_1d(axes), speeds, strict=True):
+        c = d.data.curves[speed]
+        peak = np.abs(c.force_N).max()
+        turn = int(np.argmax(c.separation_m))
+        r = (c.force_N - model[speed]) / peak
+        ax.axhspan(-d.noise, d.noise, color="0.85", lw=0, label="noise ± 1σ")
+        ax.plot(c.separation_m[: turn + 1] / MM, r[: turn + 1], color="C0", lw=1,
+                label="separation")
+        ax.plot(c.separation_m[turn:] / MM, r[turn:], color="C3", lw=1, label="approach")
+        role = "fit" if speed in d.fit_speeds else "held out"
+        ax.set_ylabel(f"{speed:g} mm/min\n({role})", fontsize=8)
+        ax.axhline(0.0, color="k", lw=0.5)
+    ax.set_xlabel("separation (mm)")
+    np.atleast_1d(axes)[0].legend(fontsize=7, ncol=3, loc="upper right")
+    fig.suptitle("residual (measured − Burger law alone) / peak force", fontsize=10)
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+def plot_candidates(d: Diagnosis, path: Path) -> None:
+    rows = d.candidates
+    fig, ax = plt.subplots(figsize=(6.4, 0.55 * len(rows) + 1.6), constrained_layout=True)
+    y = np.arange(len(rows))
+    ax.barh(y, [r["gap_heldout_after"] for r in rows],
+            color=["C2" if r["decision"] == "named" else "C0" if r["passes"] else "0.6"
+                   for r in rows])
+    ax.axvline(d.gap_before, color="C3", ls="--", label="no effect (held out)")
+    ax.axvline(d.noise, color="k", ls=":", label="noise")
+    ax.set_yticks(y, [r["effect"] for r in rows])
+    ax.invert_yaxis()
+    ax.set_xlabel("held-out gap: rms residual / peak force")
+    ax.legend(fontsize=8)
+    ax.set_title(f"candidates (green: named{'' if d.named_effect else ' — none'}; blue: "
+                 "passes; grey: rejected)", fontsize=9)
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+def plot_curves(d: Diagnosis, path: Path) -> None:
+    speeds = d.data.speeds()
+    before = d.model(None)
+    after = d.model(d.named_effect) if d.named_effect else None
+    ncol = min(3, len(speeds))
+    nrow = -(-len(speeds) // ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.2 * nrow), squeeze=False,
+                             constrained_layout=True)
+    for ax, speed in zip(axes.flat, speeds, strict=False):
+        c = d.data.curves[speed]
+        s = c.separation_m / MM
+        ax.plot(s, c.force_N * MICRO, ".", color="0.55", ms=2, label="measured")
+        ax.plot(s, before[speed] * MICRO, color="C3", lw=1.2,
+                label=f"Burger alone (R² {d.r2['no effect'][speed]:.3f})")
+        if after is not None:
+            ax.plot(s, after[speed] * MICRO, color="C2", lw=1.2,
+                    label=f"+ {d.named_effect} (R² {d.r2[d.named_effect][speed]:.3f})")
+        role = "fit" if speed in d.fit_speeds else "held out"
+        ax.set_title(f"{speed:g} mm/min ({role})", fontsize=9)
+        ax.set_xlabel("separation (mm)")
+        ax.set_ylabel("force (µN)")
+        ax.legend(fontsize=7)
+    for ax in list(axes.flat)[len(speeds):]:
+        ax.set_visible(False)
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+def report(d: Diagnosis, data_label: str) -> str:
+    fit = ", ".join(f"{s:g}" for s in d.fit_speeds)
+    held = ", ".join(f"{s:g}" for s in d.heldout_speeds)
+    lines = [
+        "# Diagnosis of the contact law on the two-sphere test", "",
+        f"Data: {data_label}. The Burger law was fitted on {fit} mm/min and judged on {held} "
+        f"mm/min (held out). Noise estimated from the data: {100 * d.noise:.1f} % of the peak "
+        "force.", "",
+        "## Where the law alone misses", "",
+    ]
+    if d.disagreements:
+        lines += [f"- {x['description']}" for x in d.disagreements]
+    else:
+        lines.append("- nowhere beyond the noise")
+    lines += ["", "![residual map](residual_map.png)", "", "## Candidate effects", "",
+              markdown([{"effect": r["effect"],
+                         "fitted": ", ".join(f"{k} = {v:.3g}" for k, v in r["params"].items()),
+                         "gap fit before/after": f"{r['gap_fit_before']:.4f} / "
+                                                 f"{r['gap_fit_after']:.4f}",
+                         "gap held-out before/after": f"{r['gap_heldout_before']:.4f} / "
+                                                      f"{r['gap_heldout_after']:.4f}",
+                         "ΔBIC (fit)": f"{r['score']:.1f}", "decision": r["decision"]}
+                        for r in d.candidates]),
+              "Gap: rms residual / peak force, averaged over the curves. A candidate is named "
+              f"only if its BIC on the fit data drops by more than {select.MIN_BIC_DROP:g}, "
+              f"its held-out gap is at most {select.MAX_HELDOUT_RATIO:g} of the law alone's, "
+              f"and that gap exceeds {select.MIN_GAP_OVER_NOISE:g} × the noise.", "",
+              "![candidates](candidates.png)", "", "## Decision", ""]
+    if d.named_effect:
+        r2a, r2b = d.r2[d.named_effect], d.r2["no effect"]
+        lines.append(f"**{d.named_effect}** explains the gap: the held-out gap falls from "
+                     f"{d.gap_before:.4f} to {d.gap_after:.4f} (noise {d.noise:.4f}). R² by "
+                     "speed, law alone → with the effect: " + ", ".join(
+                         f"{s:g} mm/min {r2b[s]:.3f} → {r2a[s]:.3f}" for s in d.data.speeds())
+                     + ". `diagnosed_contact.yaml` holds the refitted law with the effect on.")
+    else:
+        lines.append("No single candidate explains the gap" if d.gap_before >
+                     select.MIN_GAP_OVER_NOISE * d.noise else
+                     "The law alone fits within the noise: no effect is needed")
+        lines[-1] += f" (held-out gap {d.gap_before:.4f}, noise {d.noise:.4f})."
+    lines += ["", "![curves](curves.png)", ""]
+    return "\n".join(lines)
