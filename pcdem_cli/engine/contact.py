@@ -9,6 +9,11 @@ pointer that cannot be inlined (measured: about 10x slower per call). The branch
 (the same law for every pair, perfectly predicted) and the law code is inlined.
 
 Numeric values enter as the ``params`` array, so changing a value never recompiles.
+
+Effects (``pcdem_cli.laws.effects``) ride on the same arrays: ``packed_params`` appends, after
+the law's own parameters, a flag and the chain's packed row, and the contact history gets the
+chain's slots after the law's. ``law_force`` applies the chain after the law when the row is
+longer than the law's; a run without effects pays one length comparison per contact.
 Compiling a law in: import its module here, add its name to ``COMPILED``, inline its
 ``force`` and ``reach`` as below and add one branch to ``law_reach`` and ``law_force``.
 Every compiled law is part of every kernel (compile time), so only laws in use belong here.
@@ -18,9 +23,11 @@ this module); ``jit.drop_stale_cache`` clears the engine's cached kernels when a
 sources changes.
 """
 
+import numpy as np
 from numba import njit
 
 from pcdem_cli.laws import burger, hooke, kelvin_voigt, registry
+from pcdem_cli.laws.effects import chain
 
 from .jit import JIT
 
@@ -41,6 +48,29 @@ _burger_force = njit(**_INLINE)(burger.force.py_func)
 _burger_reach = njit(**_INLINE)(burger.reach.py_func)
 _kelvin_voigt_force = njit(**_INLINE)(kelvin_voigt.force.py_func)
 _kelvin_voigt_reach = njit(**_INLINE)(kelvin_voigt.reach.py_func)
+
+
+#: parameters and history slots of each compiled law: an effect block starts after them
+_HOOKE_SIZES = (len(hooke.PARAMS), len(hooke.HISTORY))
+_BURGER_SIZES = (len(burger.PARAMS), len(burger.HISTORY))
+_KELVIN_VOIGT_SIZES = (len(kelvin_voigt.PARAMS), len(kelvin_voigt.HISTORY))
+N_EFFECT_HISTORY = len(chain.history_names())
+
+
+def packed_params(contact) -> np.ndarray:
+    """The engine's parameter row for a contact config: the law's row, then (only when some
+    effect is on) the flag 1 and the effects chain's row."""
+    row = law_module(contact.law).pack(contact)
+    if not contact.effects:
+        return row
+    return np.concatenate([row, [1.0], chain.pack_effects(contact.effects)])
+
+
+def history_width(law: str, params) -> int:
+    """History slots per contact: the law's, and the effects' when ``params`` carries them."""
+    module = law_module(law)
+    with_effects = len(params) > len(module.PARAMS)
+    return len(module.HISTORY) + (N_EFFECT_HISTORY if with_effects else 0)
 
 
 def law_module(name: str):
@@ -70,16 +100,32 @@ def law_reach(law, t_i, t_j, params):
 
 
 @njit(inline="always", **JIT)
+def _law_sizes(law):
+    if law == HOOKE:
+        return _HOOKE_SIZES
+    if law == BURGER:
+        return _BURGER_SIZES
+    return _KELVIN_VOIGT_SIZES
+
+
+@njit(inline="always", **JIT)
 def law_force(law, u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz,
               nx, ny, nz, params, hist):
-    """(fn, ftx, fty, ftz) of the law ``law``; see the contract in ``pcdem_cli.laws``."""
+    """(fn, ftx, fty, ftz) of the law ``law``, then of the enabled effects; see the contract
+    in ``pcdem_cli.laws``."""
+    fn = ftx = fty = ftz = 0.0
     if law == HOOKE:
-        return _hooke_force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz,
-                            nx, ny, nz, params, hist)
-    if law == BURGER:
-        return _burger_force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz,
-                             nx, ny, nz, params, hist)
-    if law == KELVIN_VOIGT:
-        return _kelvin_voigt_force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy,
-                                   dsz, nx, ny, nz, params, hist)
-    return 0.0, 0.0, 0.0, 0.0
+        fn, ftx, fty, ftz = _hooke_force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx,
+                                         dsy, dsz, nx, ny, nz, params, hist)
+    elif law == BURGER:
+        fn, ftx, fty, ftz = _burger_force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx,
+                                          dsy, dsz, nx, ny, nz, params, hist)
+    elif law == KELVIN_VOIGT:
+        fn, ftx, fty, ftz = _kelvin_voigt_force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff,
+                                                dsx, dsy, dsz, nx, ny, nz, params, hist)
+    n_params, n_hist = _law_sizes(law)
+    if params.shape[0] > n_params:
+        fn, ftx, fty, ftz = chain.apply_effects(
+            u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
+            fn, ftx, fty, ftz, params[n_params + 1:], hist[n_hist:])
+    return fn, ftx, fty, ftz

@@ -40,8 +40,8 @@ class Simulation:
         self.wall_kinds, self.walls = wall_arrays(walls)
         self.law_name = law
         self.law = contact.law_id(law)
-        self.n_history = len(contact.law_module(law).HISTORY)
         self.params = np.ascontiguousarray(params, dtype=np.float64)
+        self.n_history = contact.history_width(law, self.params)
         self.dt = float(dt)
         self.skin = float(skin)
         self.gravity = np.asarray(gravity, dtype=np.float64)
@@ -166,8 +166,8 @@ class Simulation:
         (the laws' history layouts differ), its force rebuilt from the geometry at once."""
         self.law_name = law
         self.law = contact.law_id(law)
-        self.n_history = len(contact.law_module(law).HISTORY)
         self.params = np.ascontiguousarray(params, dtype=np.float64)
+        self.n_history = contact.history_width(law, self.params)
         self.history = np.zeros((self.owner.size, self.n_history))
         self.wall_history = np.zeros((self.particles.n, len(self.wall_kinds), self.n_history))
         self._rebuild(np.arange(self.particles.n, dtype=np.int64))

@@ -368,3 +368,15 @@ def test_a_pour_that_blows_up_stops_before_the_strike_off_hides_it(small_cfg, tm
     cfg = with_changes(small_cfg, {"numerics": {"time_step": {"policy": "fixed", "fixed_s": dt}}})
     with pytest.raises(EngineHealthError, match="energy blow-up"):
         run_specimen(cfg, SEED, tmp_path / "run")
+
+
+def test_an_effect_in_the_config_acts_in_the_specimen_run(specimen_run, small_cfg, tmp_path):
+    """contact.effects reaches the engine: capillary adhesion holds the bed tighter, so the
+    same pour (same seed) ends up another specimen; the record says which effects were on."""
+    cfg = with_changes(small_cfg, {"contact": {"effects": {
+        "capillary": {"surface_tension_N_per_m": 0.5}}}})
+    summary = run_specimen(cfg, SEED, tmp_path / "capillary")
+    assert summary["config_sha256"] != specimen_run.summary["config_sha256"]
+    assert summary["initial_porosity"] != specimen_run.summary["initial_porosity"]
+    config = read_provenance(tmp_path / "capillary" / "run.h5")["config"]
+    assert config["contact"]["effects"] == {"capillary": {"surface_tension_N_per_m": 0.5}}

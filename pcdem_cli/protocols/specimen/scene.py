@@ -13,10 +13,10 @@ import numpy as np
 from ...config.contact import CoreParams
 from ...config.mix import MixConfig
 from ...engine import walls
+from ...engine.contact import packed_params
 from ...engine.numerics import HealthLimits
 from ...engine.simulation import Simulation
 from ...engine.state import Particles, spheres
-from ...laws.registry import get_law
 from ...mix.population import Population
 from ..placement import Placement
 
@@ -78,9 +78,10 @@ def skin(particles: Particles, fraction: float) -> float:
 
 
 def law_params(cfg: MixConfig, core_stiffness: float) -> np.ndarray:
-    """The law's packed row with the core stiffness the run uses (numerics.choose_numerics)."""
+    """The engine's packed row (the law's, then its effects') with the core stiffness the run
+    uses (numerics.choose_numerics)."""
     contact = cfg.contact.model_copy(update={"core": CoreParams(stiffness_N_per_m=core_stiffness)})
-    return get_law(contact.law).pack(contact)
+    return packed_params(contact)
 
 
 def set_inertia_scaling(sim, factor: float) -> None:
