@@ -10,7 +10,7 @@ from ..analysis.run_report import write_report
 from ..config import load_config
 from ..engine.numerics import EngineHealthError
 from ..errors import UserError
-from ..protocols.specimen.convergence import check_convergence
+from ..protocols.specimen.convergence import check_convergence, verdict
 from ..protocols.specimen.ensemble import run_specimens
 from .report import read_measured_or_fail
 
@@ -59,11 +59,13 @@ def register(app: typer.Typer) -> None:
             run_specimens(cfg, list(range(first, first + seeds)), out, str(config),
                           quiet=quiet, compare_laws=tuple(compare_law))
             summary = write_report(out, meas, str(measured) if measured else "")
-            if convergence:
-                check_convergence(cfg, out, str(config), quiet=quiet)
+            checked = check_convergence(cfg, out, str(config), quiet=quiet) if convergence \
+                else None
         except EngineHealthError as err:
             raise UserError([f"{config}: the run stopped: {line}" for line in err.lines]) from None
         typer.echo(_human(summary, out))
+        if checked is not None:
+            typer.echo(f"convergence ({out}/convergence.md): {verdict(checked)}")
 
 
 def _human(summary: dict, out: Path) -> str:

@@ -7,6 +7,12 @@ struck off once, copied, and only the compaction, the stage the quasi-static arg
 is repeated: default numerics, half the time step, half the inertia scaling (its time step
 shrinks by sqrt(2) with it). Reported: the relative change of the stress at strains 0.05, 0.10
 and 0.15; the default numerics pass when every change is below ``TOLERANCE``.
+
+A fourth compaction is the yardstick: the default numerics on a copy whose particles are moved
+by ``PERTURBATION_M`` at random, which changes nothing numerical. A compaction is chaotic
+(docs/run.md: with the paper's α = 0 any perturbation moves the steps of the rise), so a
+numerical change no larger than the control's is not resolved by one specimen: the report
+says so, and ``benchmarks/convergence_seeds.py`` repeats the check over seeds.
 """
 
 import copy
@@ -25,6 +31,8 @@ from .run import STRAINS, prepare, press_test, simulated_curve
 from .stage import RunContext
 
 TOLERANCE = 0.05
+PERTURBATION_M = 1e-9
+CONTROL = "control: positions moved by 1e-9 m"
 
 
 class MemoryRecord:
@@ -63,10 +71,15 @@ def check_convergence(cfg, out_dir: Path, config_path: str, quiet: bool = False)
     strike_off.run(ctx)
     test = press_test(cfg)
     rows, curves = [], {}
-    for name, var in variants(numerics).items():
+    runs = [(name, var, False) for name, var in variants(numerics).items()]
+    for name, var, perturb in [*runs, (CONTROL, numerics, True)]:
         record = MemoryRecord()
-        run_ctx = RunContext(copy.deepcopy(sim), cfg, var, record, progress)
-        compaction.run(run_ctx, pop)
+        twin = copy.deepcopy(sim)
+        if perturb:
+            rng = np.random.default_rng(seed)
+            twin.particles.position[:] += rng.normal(0.0, PERTURBATION_M,
+                                                     twin.particles.position.shape)
+        compaction.run(RunContext(twin, cfg, var, record, progress), pop)
         curves[name] = simulated_curve(record.arrays(compaction.NAME), test)
         row = {"variant": name, "dt_s": var.compaction.dt_s,
                "mass_scaling": var.compaction.mass_scaling}
@@ -79,25 +92,50 @@ def check_convergence(cfg, out_dir: Path, config_path: str, quiet: bool = False)
     write_csv(out_dir / "convergence.csv", rows)
     (out_dir / "convergence.md").write_text(
         f"# Convergence of the compaction numerics ({cfg.name}, seed {seed})\n\n"
-        + markdown(rows) + "\n" + f"Largest relative change of the stress at strains "
-        f"{', '.join(f'{e:.2f}' for e in STRAINS)}: {result['largest_change']}; tolerance "
-        f"{TOLERANCE:g}; passed: {result['passed']}.\n")
+        + markdown(rows) + "\n" + verdict(result) + "\n")
     (out_dir / "convergence.json").write_text(json.dumps({"rows": rows, **result}, indent=2))
     _plot(curves, out_dir / "convergence.png", cfg.name)
     return result
 
 
-def _changes(rows: list[dict]) -> dict:
+def _relative(rows: list[dict], names) -> float | None:
     base = rows[0]
     changes = []
-    for row in rows[1:]:
+    for row in rows:
+        if row["variant"] not in names:
+            continue
         for e in STRAINS:
             key = f"stress_{e:.2f}_MPa"
             if base[key] is not None and row[key] is not None and base[key] > 0.0:
                 changes.append(abs(row[key] - base[key]) / base[key])
-    largest = max(changes) if changes else None
-    return {"largest_change": largest, "tolerance": TOLERANCE,
-            "passed": None if largest is None else largest < TOLERANCE}
+    return max(changes) if changes else None
+
+
+def _changes(rows: list[dict]) -> dict:
+    numerical = [r["variant"] for r in rows[1:] if r["variant"] != CONTROL]
+    largest = _relative(rows, numerical)
+    control = _relative(rows, [CONTROL])
+    return {"largest_change": largest, "control_change": control, "tolerance": TOLERANCE,
+            "passed": None if largest is None else largest < TOLERANCE,
+            "resolved": None if largest is None or control is None else largest > control}
+
+
+def verdict(result: dict) -> str:
+    """The result in one paragraph."""
+    largest, control = result["largest_change"], result["control_change"]
+    if largest is None:
+        return "No strain of the summary was reached by the default and a variant."
+    text = (f"Largest relative change of the stress at strains "
+            f"{', '.join(f'{e:.2f}' for e in STRAINS)} from halving the step or the inertia "
+            f"scaling: {largest:.3g} (tolerance {TOLERANCE:g}; passed: {result['passed']}).")
+    if control is not None:
+        text += (f" The same numerics on a copy moved by {PERTURBATION_M:g} m change it by "
+                 f"{control:.3g}: ")
+        text += ("the numerical change is larger, so it is resolved on this specimen."
+                 if result["resolved"] else "the numerical change is within this chaotic "
+                 "scatter, so one specimen cannot resolve it; repeat over seeds "
+                 "(benchmarks/convergence_seeds.py).")
+    return text
 
 
 def _plot(curves: dict, path: Path, name: str) -> None:

@@ -1,0 +1,40 @@
+"""`--check-convergence` on the small specimen: the three numerical variants and the perturbed
+control, the changes computed from the table, and a verdict that says whether one specimen
+resolves them."""
+
+import json
+
+import pytest
+
+from pcdem_cli.protocols.specimen.convergence import CONTROL, _changes, check_convergence
+
+
+@pytest.fixture(scope="module")
+def checked(small_cfg, tmp_path_factory):
+    out = tmp_path_factory.mktemp("convergence")
+    return out, check_convergence(small_cfg, out, "small.yaml", quiet=True)
+
+
+def test_every_variant_and_the_control_are_compacted(checked):
+    out, result = checked
+    rows = json.loads((out / "convergence.json").read_text())["rows"]
+    assert [r["variant"] for r in rows] == ["default", "half time step",
+                                            "half inertia scaling", CONTROL]
+    assert rows[3]["dt_s"] == rows[0]["dt_s"] and rows[3]["mass_scaling"] == rows[0][
+        "mass_scaling"]
+    assert set(result) >= {"largest_change", "control_change", "passed", "resolved"}
+    text = (out / "convergence.md").read_text()
+    assert "moved by 1e-09 m change it by" in text
+
+
+def test_changes_are_relative_to_the_default_and_the_control_is_kept_apart():
+    rows = [{"variant": "default", "stress_0.05_MPa": 1.0, "stress_0.10_MPa": 2.0,
+             "stress_0.15_MPa": None},
+            {"variant": "half time step", "stress_0.05_MPa": 1.02, "stress_0.10_MPa": 2.2,
+             "stress_0.15_MPa": 5.0},
+            {"variant": CONTROL, "stress_0.05_MPa": 0.7, "stress_0.10_MPa": 2.0,
+             "stress_0.15_MPa": None}]
+    result = _changes(rows)
+    assert result["largest_change"] == pytest.approx(0.1)  # 2.2 vs 2.0; 0.15 unreached
+    assert result["control_change"] == pytest.approx(0.3)
+    assert result["passed"] is False and result["resolved"] is False
