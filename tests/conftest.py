@@ -1,5 +1,7 @@
-"""Shared fixtures: paths to the shipped configs and a helper to write small YAML files."""
+"""Shared fixtures: paths to the shipped configs, a helper to write small YAML files, and the
+command line run through its console entry point."""
 
+import sys
 from pathlib import Path
 
 import pytest
@@ -19,3 +21,15 @@ def write_yaml(tmp_path):
         return path
 
     return _write
+
+
+def pcdem_main(monkeypatch, capsys, *args):
+    """(exit code, stdout, stderr lines) of ``pcdem ARGS`` through the console entry point,
+    which turns user mistakes into exit code 2 and one line each on stderr."""
+    from pcdem_cli import cli
+
+    monkeypatch.setattr(sys, "argv", ["pcdem", *map(str, args)])
+    with pytest.raises(SystemExit) as exit_:
+        cli.main()
+    captured = capsys.readouterr()
+    return exit_.value.code, captured.out, captured.err.strip().splitlines()

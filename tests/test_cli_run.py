@@ -8,7 +8,6 @@ on stderr.
 
 import json
 import shutil
-import sys
 
 import h5py
 import pytest
@@ -17,16 +16,8 @@ from typer.testing import CliRunner
 
 from pcdem_cli import cli
 from pcdem_cli.config import load_config
+from tests.conftest import pcdem_main
 from tests.protocols.conftest import BASE, SEED, SMALL, small_config
-
-
-def pcdem_main(monkeypatch, capsys, *args):
-    """(exit code, stdout, stderr lines) of ``pcdem ARGS`` through the entry point."""
-    monkeypatch.setattr(sys, "argv", ["pcdem", *map(str, args)])
-    with pytest.raises(SystemExit) as exit_:
-        cli.main()
-    captured = capsys.readouterr()
-    return exit_.value.code, captured.out, captured.err.strip().splitlines()
 
 
 @pytest.fixture(scope="module")

@@ -1,7 +1,6 @@
 """`pcdem synth shyshko --effect` and `pcdem diagnose shyshko` as a user runs them."""
 
 import json
-import sys
 
 import pytest
 import yaml
@@ -9,17 +8,11 @@ from typer.testing import CliRunner
 
 from pcdem_cli import cli
 from pcdem_cli.config.contact import ContactConfig
+from tests.conftest import pcdem_main
 
 KEYS = {"disagreements", "candidates", "named_effect", "gap_before", "gap_after"}
 CANDIDATE_KEYS = {"effect", "params", "gap_fit_before", "gap_fit_after", "gap_heldout_before",
                   "gap_heldout_after", "score"}
-
-
-def pcdem_main(monkeypatch, capsys, *args):
-    monkeypatch.setattr(sys, "argv", ["pcdem", *map(str, args)])
-    with pytest.raises(SystemExit) as exit_:
-        cli.main()
-    return exit_.value.code, capsys.readouterr().err.strip().splitlines()
 
 
 @pytest.fixture(scope="module")
@@ -64,6 +57,6 @@ def test_the_diagnosed_contact_block_is_a_valid_config_with_the_effect_on(diagno
     (["diagnose", "shyshko", "--fit-speed", "33"], "--fit-speed 33 not in the data"),
 ])
 def test_user_mistakes_exit_2_with_one_line(monkeypatch, capsys, tmp_path, args, message):
-    code, err = pcdem_main(monkeypatch, capsys, *args, "--out", tmp_path / "x")
+    code, _, err = pcdem_main(monkeypatch, capsys, *args, "--out", tmp_path / "x")
     assert code == 2
     assert len(err) == 1 and message in err[0], err

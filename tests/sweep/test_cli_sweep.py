@@ -2,21 +2,13 @@
 anything runs, and a run on a local Dask cluster."""
 
 import csv
-import sys
 
 import pytest
 from typer.testing import CliRunner
 
 from pcdem_cli import cli
+from tests.conftest import pcdem_main
 from tests.sweep.conftest import write_sweep
-
-
-def pcdem_main(monkeypatch, capsys, *args):
-    monkeypatch.setattr(sys, "argv", ["pcdem", *map(str, args)])
-    with pytest.raises(SystemExit) as exit_:
-        cli.main()
-    captured = capsys.readouterr()
-    return exit_.value.code, captured.out, captured.err.strip().splitlines()
 
 
 def test_dry_run_lists_the_variants_and_their_cost_and_runs_nothing(small_base, tmp_path):
