@@ -99,6 +99,16 @@ class Pool:
     description: str
 
 
+def require_dask():
+    """(Client, LocalCluster) of dask.distributed, or a user error naming the extra."""
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:
+        raise UserError("--dask: Dask is not installed; install the optional extra: "
+                        "pip install 'pcdem[dask]'") from None
+    return Client, LocalCluster
+
+
 @contextmanager
 def open_pool(workers: int, dask: str | None = None):
     """Local worker processes, or a Dask cluster (``dask``: scheduler address or 'local')."""
@@ -106,11 +116,7 @@ def open_pool(workers: int, dask: str | None = None):
         with ProcessPoolExecutor(max_workers=workers, initializer=_ignore_interrupt) as pool:
             yield Pool(pool, workers, f"{workers} local worker process(es)")
         return
-    try:
-        from distributed import Client, LocalCluster
-    except ImportError:
-        raise UserError("--dask: Dask is not installed; install the optional extra: "
-                        "pip install 'pcdem[dask]'") from None
+    Client, LocalCluster = require_dask()
     cluster = None
     if dask == "local":
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,

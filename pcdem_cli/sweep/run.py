@@ -20,7 +20,16 @@ from ..progress import Progress, format_seconds
 from ..protocols.specimen.ensemble import link_specimens
 from ..provenance import versions
 from .cost import estimate
-from .execute import CONFIG_FILE, DONE, FAILED, Task, execute, open_pool, specimen_status
+from .execute import (
+    CONFIG_FILE,
+    DONE,
+    FAILED,
+    Task,
+    execute,
+    open_pool,
+    require_dask,
+    specimen_status,
+)
 from .plots import plot_sweep
 from .results import seed_rows, variant_rows, write_tables
 from .spec import SweepSpec
@@ -60,6 +69,8 @@ def run_sweep(spec_path: Path, out_dir: Path, workers: int, dask: str | None = N
               quiet: bool = False, pool=None) -> SweepOutcome:
     """``pool``: an already open ``execute.Pool`` (tests); otherwise one is opened."""
     started = time.perf_counter()
+    if dask is not None and pool is None:
+        require_dask()  # before any folder is made
     spec, variants = load_sweep(spec_path)
     # absolute: a worker of a remote Dask cluster need not share this process's directory
     vdir = (out_dir / VARIANTS).resolve()
