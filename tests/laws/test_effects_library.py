@@ -1,13 +1,13 @@
-"""The candidate effects of the diagnosis, each against its closed form: yield (rate
-independent, opposite to the motion), shear thinning (force ∝ rate^n), capillary adhesion
-(4πR*γ, Derjaguin), and what every effect declares about itself."""
+"""The effects library, each against its closed form: yield (rate independent, opposite to
+the motion), shear thinning (force ∝ rate^n), capillary adhesion (4πR*γ, Derjaguin), the paste
+on the mould (walls only), and what every effect declares about itself."""
 
 import math
 
 import numpy as np
 import pytest
 
-from pcdem_cli.laws.effects import capillary, chain, paste_yield, shear_thinning
+from pcdem_cli.laws.effects import capillary, chain, paste_yield, shear_thinning, wall_adhesion
 from pcdem_cli.laws.geometry import paste_overlap_volume
 
 R, T = 5e-3, 1e-3  # core radius, paste thickness (m)
@@ -66,3 +66,18 @@ def test_every_effect_declares_its_signature_and_where_it_applies():
 def _example(effect) -> dict:
     required = [n for n, f in effect.Params.model_fields.items() if f.is_required()]
     return {n: 1.0 for n in required}
+
+
+def test_wall_adhesion_acts_at_walls_only_against_the_sliding():
+    params = np.array([4e5, 1e5, 1e-6])
+    v_u = paste_overlap_volume(U, R, T, 0.0, 0.0, True)
+    ds = np.array([3e-7, -4e-7, 0.0])  # 5e-7 m in dt = 1e-4 s: 5 mm/s, far above v_reg
+    out = wall_adhesion.apply(U, 0.0, 1e-4, R, T, 0.0, 0.0, True, 1.0, *ds, 0.0, 0.0, 1.0,
+                              0.0, 0.0, 0.0, 0.0, params, np.zeros(0))
+    assert out[0] == pytest.approx(-1e5 * v_u, rel=1e-12)  # adhesion pulls onto the wall
+    shear = np.array(out[1:])
+    assert np.linalg.norm(shear) == pytest.approx(4e5 * v_u, rel=1e-9)  # rate independent
+    assert shear @ ds == pytest.approx(-np.linalg.norm(shear) * np.linalg.norm(ds))  # opposes
+    pair = wall_adhesion.apply(U, 0.0, 1e-4, R, T, R, T, False, 1.0, *ds, 0.0, 0.0, 1.0,
+                               0.0, 0.0, 0.0, 0.0, params, np.zeros(0))
+    assert pair == (0.0, 0.0, 0.0, 0.0)

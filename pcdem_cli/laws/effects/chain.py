@@ -14,10 +14,10 @@ effect never leaves a stale cached kernel behind. A disabled effect costs one br
 import numpy as np
 from numba import njit
 
-from . import capillary, normal_dashpot, paste_yield, shear_thinning
+from . import capillary, normal_dashpot, paste_yield, shear_thinning, wall_adhesion
 
 #: order of application; the registry
-EFFECTS = (normal_dashpot, paste_yield, shear_thinning, capillary)
+EFFECTS = (normal_dashpot, paste_yield, shear_thinning, capillary, wall_adhesion)
 HEADER = 2  # floats per effect in the header: parameter offset, history offset
 MAX_EFFECTS = 6  # fixed slots of the compiled chain
 N_EFFECTS = len(EFFECTS)
