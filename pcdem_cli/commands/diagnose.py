@@ -22,9 +22,12 @@ def shyshko(
     starts: int = typer.Option(12, "--starts", min=1, help="multi-start count of the fit of "
                                "the law alone"),
     seed: int = typer.Option(0, "--seed", help="seed of the start points"),
+    bridge_volume_uL: float = typer.Option(27.0, "--bridge-volume-uL", min=0.001),
+    sphere_diameter_mm: float = typer.Option(10.0, "--sphere-diameter-mm", min=0.001),
 ) -> None:
     """Fit the Burger law, map where it misses, try every candidate effect on held-out
     speeds and name the one that explains the gap (or none)."""
+    from ..calibrate.two_sphere_setup import TwoSphereSetup
     from ..data import shyshko_reference_csv
     from ..diagnose.outputs import write_diagnosis
     from ..diagnose.shyshko import choose_speeds, diagnose_shyshko
@@ -35,7 +38,9 @@ def shyshko(
     fit, held = choose_speeds(measured, fit_speeds or None)  # a bad choice fails before work
     typer.echo(f"fitting on {', '.join(f'{s:g}' for s in fit)} mm/min, judging on "
                f"{', '.join(f'{s:g}' for s in held)} ({starts} starts)...", err=True)
-    d = diagnose_shyshko(measured, fit_speeds or None, starts, seed)
+    setup = TwoSphereSetup(core_radius_m=0.5e-3 * sphere_diameter_mm,
+                           bridge_volume_m3=1e-9 * bridge_volume_uL)
+    d = diagnose_shyshko(measured, fit_speeds or None, starts, seed, setup)
     written = write_diagnosis(d, out, label)
     for x in d.disagreements:
         typer.echo(f"  misses: {x['description']}")

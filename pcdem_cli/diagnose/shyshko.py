@@ -34,14 +34,14 @@ class Diagnosis:
     disagreement_rows: list[dict]
     named_effect: str | None
     r2: dict[str, dict[float, float]]  # "no effect" / effect -> speed -> R²
-    gap_before: float
-    gap_after: float
+    gap_before: float  # held out, the law alone
+    gap_after: float  # held out, with the named effect (= gap_before when none)
+    setup: TwoSphereSetup = TwoSphereSetup()
 
     def model(self, effect: str | None) -> dict[float, np.ndarray]:
+        """Force at every sample of every speed: the law alone (None) or with ``effect``."""
         fit = self.base if effect is None else self.fits[effect]
         return {s: fit.force(self.data.curves[s], self.setup) for s in self.data.speeds()}
-
-    setup: TwoSphereSetup = TwoSphereSetup()
 
 
 def choose_speeds(data: TwoSphereData, fit_speeds: list[float] | None):
