@@ -10,6 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
+from ..analysis.panel_grid import panel_grid  # noqa: E402
 from ..analysis.tables import markdown, write_csv  # noqa: E402
 from ..provenance import versions  # noqa: E402
 from ..units import MM  # noqa: E402
@@ -98,11 +99,8 @@ def _r2_rows(cal: Calibration) -> list[dict]:
 
 def _plot_curves(cal: Calibration, path: Path) -> None:
     speeds = cal.data.speeds()
-    cols = min(3, len(speeds))
-    rows = math.ceil(len(speeds) / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.3 * rows), squeeze=False,
-                             constrained_layout=True)  # fmt: skip
-    for ax, speed in zip(axes.flat, speeds, strict=False):
+    fig, axes = panel_grid(len(speeds), 4.2, 3.3)
+    for ax, speed in zip(axes, speeds, strict=True):
         c = cal.data.curves[speed]
         s = c.separation_m / MM
         ax.plot(s, MILLI * c.force_N, ".", ms=2.5, color="0.45", label="measured")
@@ -114,9 +112,7 @@ def _plot_curves(cal: Calibration, path: Path) -> None:
         ax.set_ylabel("force (mN)")
         ax.axhline(0.0, color="0.7", lw=0.6)
         ax.grid(True, alpha=0.3)
-    for ax in list(axes.flat)[len(speeds) :]:
-        ax.axis("off")
-    axes.flat[0].legend(fontsize=7)
+    axes[0].legend(fontsize=7)
     fig.savefig(path, dpi=150)
     plt.close(fig)
 

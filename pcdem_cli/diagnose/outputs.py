@@ -11,6 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
+from ..analysis.panel_grid import panel_grid  # noqa: E402
 from ..analysis.tables import markdown, write_csv  # noqa: E402
 from ..provenance import versions  # noqa: E402
 from ..units import MM  # noqa: E402
@@ -130,11 +131,8 @@ def plot_curves(d: Diagnosis, path: Path) -> None:
     speeds = d.data.speeds()
     before = d.model(None)
     after = d.model(d.named_effect) if d.named_effect else None
-    ncol = min(3, len(speeds))
-    nrow = -(-len(speeds) // ncol)
-    fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.2 * nrow), squeeze=False,
-                             constrained_layout=True)
-    for ax, speed in zip(axes.flat, speeds, strict=False):
+    fig, axes = panel_grid(len(speeds), 4.2, 3.2)
+    for ax, speed in zip(axes, speeds, strict=True):
         c = d.data.curves[speed]
         s = c.separation_m / MM
         ax.plot(s, c.force_N * MICRO, ".", color="0.55", ms=2, label="measured")
@@ -148,8 +146,6 @@ def plot_curves(d: Diagnosis, path: Path) -> None:
         ax.set_xlabel("separation (mm)")
         ax.set_ylabel("force (µN)")
         ax.legend(fontsize=7)
-    for ax in list(axes.flat)[len(speeds):]:
-        ax.set_visible(False)
     fig.savefig(path, dpi=150)
     plt.close(fig)
 

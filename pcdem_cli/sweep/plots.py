@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib import ticker  # noqa: E402
 
+from ..analysis.panel_grid import panel_grid  # noqa: E402
 from .spec import SweepSpec  # noqa: E402
 
 
@@ -78,13 +79,10 @@ def _tick(value) -> str:
 
 def plot_metrics(spec: SweepSpec, rows: list[dict], path: str, out: Path) -> None:
     metrics = spec.metrics
-    ncol = min(3, len(metrics))
-    nrow = -(-len(metrics) // ncol)
-    fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.3 * nrow), squeeze=False,
-                             constrained_layout=True)
+    fig, axes = panel_grid(len(metrics), 4.2, 3.3)
     others = [p for p in spec.axes if p != path]
     groups = _groups(rows, others) if spec.mode == "grid" else {(): rows}
-    for ax, metric in zip(axes.flat, metrics, strict=False):
+    for ax, metric in zip(axes, metrics, strict=True):
         for g, (key, mine) in enumerate(groups.items()):
             mine = sorted(mine, key=lambda r: _sort_key(r[path]))
             x, labels = _positions(spec, path, mine)
@@ -103,10 +101,8 @@ def plot_metrics(spec: SweepSpec, rows: list[dict], path: str, out: Path) -> Non
         ax.set_xlabel(path)
         ax.set_ylabel(_label(metric))
         ax.grid(alpha=0.3)
-    for ax in list(axes.flat)[len(metrics):]:
-        ax.set_visible(False)
     if len(groups) > 1:
-        axes.flat[0].legend(fontsize=7)
+        axes[0].legend(fontsize=7)
     fig.suptitle(f"{spec.name or 'sweep'}: metrics against {path} (mean ± s.d. over seeds)")
     fig.savefig(out, dpi=150)
     plt.close(fig)
@@ -184,11 +180,8 @@ def plot_heatmaps(spec: SweepSpec, rows: list[dict], out: Path) -> None:
     xs = sorted(dict.fromkeys(r[px] for r in rows), key=_sort_key)
     ys = sorted(dict.fromkeys(r[py] for r in rows), key=_sort_key)
     metrics = spec.metrics
-    ncol = min(3, len(metrics))
-    nrow = -(-len(metrics) // ncol)
-    fig, axes = plt.subplots(nrow, ncol, figsize=(4.4 * ncol, 3.6 * nrow), squeeze=False,
-                             constrained_layout=True)
-    for ax, metric in zip(axes.flat, metrics, strict=False):
+    fig, axes = panel_grid(len(metrics), 4.4, 3.6)
+    for ax, metric in zip(axes, metrics, strict=True):
         grid = np.full((len(ys), len(xs)), np.nan)
         for r in rows:
             if r[f"{metric}_mean"] is not None:
@@ -203,8 +196,6 @@ def plot_heatmaps(spec: SweepSpec, rows: list[dict], out: Path) -> None:
         ax.set_xlabel(px)
         ax.set_ylabel(py)
         fig.colorbar(image, ax=ax, label=_label(metric))
-    for ax in list(axes.flat)[len(metrics):]:
-        ax.set_visible(False)
     fig.suptitle(f"{spec.name or 'sweep'}: mean over seeds")
     fig.savefig(out, dpi=150)
     plt.close(fig)
