@@ -81,6 +81,14 @@ class FitResult:
     at_bound: tuple[str, ...]  # parameters that ended on a bound (poorly determined)
 
 
+def start_points(start: dict, starts: int, seed: int = 0) -> list[np.ndarray]:
+    """``start`` (clipped into the bounds) and a seeded Latin hypercube of ``starts`` − 1
+    more: the multi-start of every Burger fit."""
+    spread = qmc.scale(qmc.LatinHypercube(len(NAMES), seed=seed).random(max(starts - 1, 0)),
+                       LOWER, UPPER)
+    return [np.clip(to_vector(start), LOWER, UPPER), *spread]
+
+
 def fit_curve(
     curve: TwoSphereCurve, setup: TwoSphereSetup, template: np.ndarray, start: dict, starts: int,
     seed: int = 0,
@@ -90,11 +98,9 @@ def fit_curve(
     def residual(x):
         return (model_force(to_params(x), curve, setup, template) - curve.force_N) / scale
 
-    x_table = np.clip(to_vector(start), LOWER, UPPER)
-    spread = qmc.scale(qmc.LatinHypercube(len(NAMES), seed=seed).random(starts - 1), LOWER, UPPER)
     results = [
         least_squares(residual, x0, bounds=(LOWER, UPPER), x_scale=UPPER - LOWER, diff_step=1e-3)
-        for x0 in [x_table, *spread]
+        for x0 in start_points(start, starts, seed)
     ]
     best = min(results, key=lambda r: r.cost)
     params = to_params(best.x)

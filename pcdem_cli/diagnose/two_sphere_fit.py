@@ -11,7 +11,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import least_squares
-from scipy.stats import qmc
 
 from ..calibrate import burger_fit as bf
 from ..calibrate.shyshko import TABLE2
@@ -66,11 +65,8 @@ def _solve(x0, lower, upper, curves, setup, candidate):
 
 def fit_base(curves: list[TwoSphereCurve], setup: TwoSphereSetup, starts: int,
              seed: int = 0) -> JointFit:
-    x_table = np.clip(bf.to_vector(TABLE2), bf.LOWER, bf.UPPER)
-    spread = qmc.scale(qmc.LatinHypercube(N_BURGER, seed=seed).random(max(starts - 1, 0)),
-                       bf.LOWER, bf.UPPER)
     best = min((_solve(x0, bf.LOWER, bf.UPPER, curves, setup, None)
-                for x0 in [x_table, *spread]), key=lambda r: r.cost)
+                for x0 in bf.start_points(TABLE2, starts, seed)), key=lambda r: r.cost)
     return JointFit(None, best.x, float(best.cost), _samples(curves))
 
 
