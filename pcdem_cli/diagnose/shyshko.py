@@ -36,12 +36,12 @@ class Diagnosis:
     r2: dict[str, dict[float, float]]  # "no effect" / effect -> speed -> R²
     gap_before: float  # held out, the law alone
     gap_after: float  # held out, with the named effect (= gap_before when none)
+    models: dict  # None (the law alone) or effect -> speed -> force at every sample
     setup: TwoSphereSetup = TwoSphereSetup()
 
     def model(self, effect: str | None) -> dict[float, np.ndarray]:
         """Force at every sample of every speed: the law alone (None) or with ``effect``."""
-        fit = self.base if effect is None else self.fits[effect]
-        return {s: fit.force(self.data.curves[s], self.setup) for s in self.data.speeds()}
+        return self.models[effect]
 
 
 def choose_speeds(data: TwoSphereData, fit_speeds: list[float] | None):
@@ -75,10 +75,12 @@ def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
     base_gap_held = gap(held_curves, [base_model[s] for s in held_s])
     base_bic = bic(base.cost, base.n_samples, base.n_params)
     fits, rows, r2 = {}, [], {"no effect": _r2(data, base_model)}
+    models = {None: base_model}
     for cand in two_sphere_candidates():
         fit = fit_with(cand, base, fit_curves, setup)
         fits[cand.effect] = fit
-        model = {s: fit.force(data.curves[s], setup) for s in data.speeds()}
+        model = models[cand.effect] = {s: fit.force(data.curves[s], setup)
+                                       for s in data.speeds()}
         r2[cand.effect] = _r2(data, model)
         rows.append({
             "effect": cand.effect, "params": fit.effect_fields,
@@ -94,7 +96,7 @@ def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
     rows.sort(key=lambda r: r["gap_heldout_after"])
     after = next((r["gap_heldout_after"] for r in rows if r["effect"] == named), base_gap_held)
     return Diagnosis(data, fit_s, held_s, noise, base, fits, rows, dis.describe(rows_map),
-                     rows_map, named, r2, base_gap_held, after, setup)
+                     rows_map, named, r2, base_gap_held, after, models, setup)
 
 
 def _r2(data: TwoSphereData, model: dict[float, np.ndarray]) -> dict[float, float]:
