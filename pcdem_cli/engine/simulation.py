@@ -152,7 +152,11 @@ class Simulation:
             raise EngineHealthError(problems)
 
     def remove(self, mask: np.ndarray) -> None:
-        """Delete the particles of the current slots where mask is True (and their contacts)."""
+        """Delete the particles of the current slots where mask is True (and their contacts).
+
+        The state is checked first: particles flung away by a blow-up between two periodic
+        checks are what a removal would take out, and the run must not go on without them."""
+        self.check()
         keep = np.flatnonzero(~np.asarray(mask, dtype=bool))
         new_slot = np.full(self.particles.n, -1, dtype=np.int64)
         new_slot[keep] = np.arange(keep.size)

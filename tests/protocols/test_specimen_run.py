@@ -363,8 +363,8 @@ def test_interrupted_compaction_leaves_a_readable_run_file(specimen_run, small_c
 @pytest.mark.parametrize("dt", [1e-3, 2e-2])
 def test_a_pour_that_blows_up_stops_before_the_strike_off_hides_it(small_cfg, tmp_path, dt):
     """A step far above the stable one flings particles out of the mould within a few hundred
-    steps, fewer than the engine's check interval: the deposition's closing check stops the
-    run (otherwise the strike-off would remove them and a near-empty mould be 'compacted')."""
+    steps, fewer than the engine's check interval: the check before the strike-off removes
+    anything stops the run (otherwise a near-empty mould would be 'compacted')."""
     cfg = with_changes(small_cfg, {"numerics": {"time_step": {"policy": "fixed", "fixed_s": dt}}})
     with pytest.raises(EngineHealthError, match="energy blow-up"):
         run_specimen(cfg, SEED, tmp_path / "run")

@@ -33,9 +33,6 @@ def run(ctx: RunContext) -> dict:
             break
     if progress is not None:
         progress.done()
-    # the stage may end between two of the engine's periodic health checks; a pour that blew
-    # up must stop here, before the strike-off removes what flew out of the mould
-    sim.check()
     ctx.snapshot(NAME)
     return {"settled": settled, "time_s": clock.time_s, "steps": clock.steps,
             "kinetic_ratio": sample["kinetic_ratio"]}

@@ -52,7 +52,6 @@ def run(ctx: RunContext) -> dict:
         if (clock.time_s >= so.stiffening_time_s + so.settle_min_time_s
                 and sample["kinetic_ratio"] < dep.settled_kinetic_ratio):
             break
-    sim.check()  # as at the end of the deposition: the compaction starts from a healthy bed
     ctx.snapshot(NAME)
     p = sim.particles
     return {
