@@ -20,6 +20,11 @@ class BurgerParams(StrictModel):
         0.0,
         description="recovered fraction of u_max on unloading, u_C = (1-α)·u_max (Table 2)",
     )
+    elastic_recovery: bool = Field(
+        True,
+        description="unloading recovers at least the Maxwell spring's elastic part F_B/k_m "
+        "(regularises α = 0's vertical drop; false: the printed line exactly)",
+    )
     beta: Positive = Field(
         1.333, description="Striction length factor: u_β = (0.8-β)/0.8 · u_b (Eq. 16, Table 2)"
     )

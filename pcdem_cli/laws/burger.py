@@ -6,8 +6,15 @@ LOAD       paste layer loading: Burgers element (burgers_step, Eq. 5 corrected) 
            coefficients are V_u·K·B (Eqs. 11-14), V_u the overlapped paste volume (Eqs. 3-4)
            taken at the mid-step overlap.
 UNLOAD     the straight line from the last loaded point (u_max, F_B) to the axis at
-           u_C = (1 - α)·u_max (curve BC, Fig. 8b); reloading climbs back along the same line
-           and resumes the Burgers element where it stopped (no force jump).
+           u_C = u_max - max(α·u_max, F_B/k_m) (curve BC, Fig. 8b); reloading climbs back
+           along the same line and resumes the Burgers element where it stopped (no force
+           jump). The paper's line is u_C = (1 - α)·u_max; with its α = 0 that is a vertical
+           drop, so any reversal of a loaded contact, however small, loses its whole force, a
+           discontinuity that makes a compacted bed's curve depend on the time step
+           (docs/run.md, "Convergence"). ``elastic_recovery`` (default on) lets the unloading
+           recover at least the Maxwell spring's elastic deformation F_B/k_m, k_m = V_u·K·B_k,mn
+           at u_max: the element's own instantaneous stiffness, so the line is never stiffer
+           than the loading and the step bound is unchanged. Off, the printed line exactly.
 TENSION    Eq. 5 again with a fresh element from (u_C, 0) (curve CD) until F reaches
            F_t,max = -ψ·F_c,max (Eq. 15); approaching again with F > 0 is LOAD.
 STRICTION  the straight line from (u_D, F_t,max) to zero force at u_β = u_b·(0.8 - β)/0.8
@@ -36,7 +43,7 @@ HISTORY = (
     "f_kelvin",
     "u_max",
     "f_c_max",
-    "u_b",
+    "u_b",  # the overlap at point C (u_C): set on leaving LOAD, the start of the tension
     "u_d",
     "f_d",
     "f_core",
@@ -59,11 +66,13 @@ PARAMS = (
     "yield_base",
     "mu_layer",
     "mu_core",
+    "elastic_recovery",
 )
 
 (STATE, U_PREV, F_ELEMENT, F_KELVIN, U_MAX, F_C_MAX, U_B, U_D, F_D, F_CORE, FN) = range(11)
 FT_X, FT_Y, FT_Z = 11, 12, 13
-(B_KK, B_EK, B_KM, B_EM, ALPHA, BETA, PSI, K_INNER, B_KT, B_ET, B_Y, MU_LAYER, MU_CORE) = range(13)
+(B_KK, B_EK, B_KM, B_EM, ALPHA, BETA, PSI, K_INNER, B_KT, B_ET, B_Y, MU_LAYER, MU_CORE,
+ ELASTIC) = range(14)
 
 
 class Phase:
@@ -103,6 +112,7 @@ def pack(contact) -> np.ndarray:
     # Table 3 "Yield" was calibrated on the mixes themselves, so it is not scaled by K.
     row[B_Y] = tan.yield_base_N_per_m3
     row[MU_LAYER], row[MU_CORE] = tan.layer_friction, tan.core_friction
+    row[ELASTIC] = 1.0 if b.elastic_recovery else 0.0
     return row
 
 
@@ -142,6 +152,20 @@ def _element_step(u_from, u_to, dt, r_i, t_i, r_j, t_j, wall, params, hist):
 
 
 @njit(cache=True)
+def _start_unloading(u_max, r_i, t_i, r_j, t_j, wall, params, hist):
+    """Leave LOAD or CORE at B = (u_max, F_element): fix the unloading line's end u_C."""
+    recovered = params[ALPHA] * u_max
+    f_b = hist[F_ELEMENT]
+    if params[ELASTIC] != 0.0 and f_b > 0.0:
+        k_m = paste_overlap_volume(u_max, r_i, t_i, r_j, t_j, wall) * params[B_KM]
+        if k_m > 0.0:
+            recovered = max(recovered, f_b / k_m)
+    hist[U_MAX] = u_max
+    hist[U_B] = max(u_max - recovered, 0.0)
+    hist[STATE] = _UNLOAD
+
+
+@njit(cache=True)
 def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
     """Normal force of the state machine (module docstring); sets hist[STATE] = 0 on breakage.
 
@@ -163,8 +187,7 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
         u_from = hist[U_PREV]
         if phase == _LOAD:
             if u < u_from:  # reversal: (u_from, F_element) is the last loaded point B
-                hist[U_MAX] = u_from
-                hist[STATE] = _UNLOAD
+                _start_unloading(u_from, r_i, t_i, r_j, t_j, wall, params, hist)
                 continue
             u_end = min(u, u_cmax)
             if u_end > u_from or u <= u_cmax:
@@ -182,13 +205,12 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
             if u >= u_cmax:
                 hist[U_PREV] = u
                 return hist[F_CORE] + params[K_INNER] * (u - u_cmax), volume
-            hist[U_MAX] = u_cmax  # elastic back to u_c,max, then the paste unloading line
+            # Elastic back to u_c,max, then the paste unloading line.
+            _start_unloading(u_cmax, r_i, t_i, r_j, t_j, wall, params, hist)
             hist[U_PREV] = u_cmax
-            hist[STATE] = _UNLOAD
             continue
         if phase == _UNLOAD:
-            u_max = hist[U_MAX]
-            u_c = (1.0 - params[ALPHA]) * u_max
+            u_max, u_c = hist[U_MAX], hist[U_B]
             if u > u_max:  # reloaded past B: the element resumes where it was left
                 hist[U_PREV] = u_max
                 hist[STATE] = _LOAD
@@ -197,7 +219,6 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
                 hist[U_PREV] = u
                 return hist[F_ELEMENT] * (u - u_c) / (u_max - u_c), volume
             # Point C reached: the tensile stage starts with a fresh, unloaded element.
-            hist[U_B] = u_c
             hist[U_PREV] = u_c
             hist[F_ELEMENT] = 0.0
             hist[F_KELVIN] = 0.0

@@ -55,14 +55,35 @@ def test_unloading_line_reaches_the_axis_at_one_minus_alpha_umax():
     assert rec.state["u_b"][first_tension] == pytest.approx(0.7 * u[b], rel=1e-12)
 
 
-def test_alpha_zero_drops_the_force_at_once():
-    """α = 0: nothing is recovered; on the first retreating step the force leaves the loading
-    branch and the tensile element starts from zero at u_max (vertical BC)."""
-    _, rec = _cycle(0.4e-3, 0.3e-3, alpha=0.0)
+def test_alpha_zero_printed_line_drops_the_force_at_once():
+    """α = 0 without elastic recovery (the printed law): nothing is recovered; on the first
+    retreating step the force leaves the loading branch and the tensile element starts from
+    zero at u_max (vertical BC)."""
+    down = 0.4e-3 / SPEED
+    _, rec = _run([(0.0, 0.0), (down, 0.4e-3), (down + 0.1e-3 / SPEED, 0.3e-3)], 1e-3,
+                  alpha=0.0, elastic_recovery=False)
     b = np.argmax(rec.overlap_m)
     assert rec.force_N[b] > 0 and rec.force_N[b + 1] < 0
     step_force = burger.pack(ContactConfig())[burger.B_KM]  # bounded by k_m·Δu of one step
     assert abs(rec.force_N[b + 1]) < step_force * rec.volume_m3[b] * SPEED * 1e-3 * 1.01
+
+
+def test_alpha_zero_elastic_recovery_unloads_along_the_maxwell_spring():
+    """α = 0 with elastic recovery (default): the line from B ends at u_max - F_B/k_m, k_m the
+    Maxwell stiffness V_u(u_max)·K·B_k,mn, so the first retreating step lowers the force by
+    k_m·Δu instead of dropping all of it."""
+    _, rec = _cycle(0.4e-3, 0.3e-3, alpha=0.0)
+    u, f, s = rec.overlap_m, rec.force_N, rec.state["state"]
+    b = np.argmax(u)
+    k_m = burger.pack(ContactConfig())[burger.B_KM] * burger.paste_overlap_volume(
+        u[b], PAIR.core_radius_i_m, PAIR.paste_i_m, PAIR.core_radius_j_m, PAIR.paste_j_m, False)
+    u_c = u[b] - f[b] / k_m
+    unload = s == Phase.UNLOAD
+    assert unload.sum() > 3
+    assert f[unload] == pytest.approx(k_m * (u[unload] - u_c), rel=1e-9, abs=1e-15)
+    first_tension = np.argmax(s == Phase.TENSION)
+    assert rec.state["u_b"][first_tension] == pytest.approx(u_c, rel=1e-12)
+    assert f[b + 1] == pytest.approx(f[b] - k_m * (u[b] - u[b + 1]), rel=1e-9)
 
 
 def test_tension_peak_is_psi_fc_max_then_striction_to_u_beta_then_broken():
