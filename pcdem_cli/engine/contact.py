@@ -13,7 +13,10 @@ Numeric values enter as the ``params`` array, so changing a value never recompil
 Effects (``pcdem_cli.laws.effects``) ride on the same arrays: ``packed_params`` appends, after
 the law's own parameters, a flag and the chain's packed row, and the contact history gets the
 chain's slots after the law's. ``law_force`` applies the chain after the law when the row is
-longer than the law's; a run without effects pays one length comparison per contact.
+longer than the law's; a run without effects pays one length comparison per contact. The
+kernels pass the contact's relative angular velocity, and the chain may return a torque (a
+couple on the two bodies, rolling resistance): the pair kernel keeps it in three more columns
+of its ``moment`` array, which exist only when effects are on (``moment_width``).
 Compiling a law in: import its module here, add its name to ``COMPILED``, inline its
 ``force`` and ``reach`` as below and add one branch to ``law_reach`` and ``law_force``.
 Every compiled law is part of every kernel (compile time), so only laws in use belong here.
@@ -73,6 +76,12 @@ def history_width(law: str, params) -> int:
     return len(module.HISTORY) + (N_EFFECT_HISTORY if with_effects else 0)
 
 
+def moment_width(law: str, params) -> int:
+    """Columns of the engine's per-pair ``moment`` array: n x f_t (3), and, when ``params``
+    carries effects, the effects' torque on the owner (3 more)."""
+    return 6 if len(params) > len(law_module(law).PARAMS) else 3
+
+
 def law_module(name: str):
     """The law module of a registered name that the engine is compiled with."""
     module = registry.get_law(name)
@@ -110,10 +119,12 @@ def _law_sizes(law):
 
 @njit(inline="always", **JIT)
 def law_force(law, u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz,
-              nx, ny, nz, params, hist):
-    """(fn, ftx, fty, ftz) of the law ``law``, then of the enabled effects; see the contract
-    in ``pcdem_cli.laws``."""
+              nx, ny, nz, wx, wy, wz, params, hist):
+    """(fn, ftx, fty, ftz, mx, my, mz): the law ``law``'s forces (the contract in
+    ``pcdem_cli.laws``), then the enabled effects', and the effects' torque M on i (a couple:
+    -M on j; zero without effects). (wx, wy, wz) is ω_i - ω_j (ω_i at a wall)."""
     fn = ftx = fty = ftz = 0.0
+    mx = my = mz = 0.0
     if law == HOOKE:
         fn, ftx, fty, ftz = _hooke_force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx,
                                          dsy, dsz, nx, ny, nz, params, hist)
@@ -125,7 +136,7 @@ def law_force(law, u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz,
                                                 dsx, dsy, dsz, nx, ny, nz, params, hist)
     n_params, n_hist = _law_sizes(law)
     if params.shape[0] > n_params:
-        fn, ftx, fty, ftz = chain.apply_effects(
+        fn, ftx, fty, ftz, mx, my, mz = chain.apply_effects_with_torque(
             u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
-            fn, ftx, fty, ftz, params[n_params + 1:], hist[n_hist:])
-    return fn, ftx, fty, ftz
+            wx, wy, wz, fn, ftx, fty, ftz, params[n_params + 1:], hist[n_hist:])
+    return fn, ftx, fty, ftz, mx, my, mz

@@ -11,9 +11,14 @@ its normal part gives u_dot = v_rel . n (positive approaching) and its tangentia
 dt, the tangential displacement increment passed to the law. The force on i is
 F_i = -fn n + ft, on j it is -F_i; the torques are a_i n x ft on i and a_j n x ft on j.
 
+Contact effects (``pcdem_cli.laws.effects``) see the relative angular velocity w_i - w_j and
+may add a couple M (rolling resistance): M on i, -M on j. ``moment`` then has six columns
+(``contact.moment_width``), n x ft and M; without effects it has three, and the only cost
+is one predictable branch per contact.
+
 Nothing is accumulated here: each pair writes only its own row of ``force``, ``moment`` (n x
-ft) and ``arm``, so the loop is free of races; ``integrate.advance_particles`` gathers them
-per particle in a fixed order.
+ft, then M) and ``arm``, so the loop is free of races; ``integrate.advance_particles`` gathers
+them per particle in a fixed order.
 
 A listed pair that is not in contact (u <= 0 and state 0) costs only the distance test. A new
 contact forms only at u > 0; an existing one is kept down to u = -reach (cohesive laws) and
@@ -30,7 +35,8 @@ from .jit import PARALLEL_JIT
 @njit(**PARALLEL_JIT)
 def pair_forces(owner, partner, x, v, w, core_radius, layer, mass_inertial, law, params,
                 history, dt, force, moment, arm):
-    """Fill force (m, 3), moment (m, 3) and arm (m, 2) of every listed pair."""
+    """Fill force (m, 3), moment (m, 3 or 6) and arm (m, 2) of every listed pair."""
+    couple = moment.shape[1] > 3
     for p in prange(owner.shape[0]):
         i = owner[p]
         j = partner[p]
@@ -51,6 +57,8 @@ def pair_forces(owner, partner, x, v, w, core_radius, layer, mass_inertial, law,
                 history[p, :] = 0.0
             force[p, 0] = force[p, 1] = force[p, 2] = 0.0
             moment[p, 0] = moment[p, 1] = moment[p, 2] = 0.0
+            if couple:
+                moment[p, 3] = moment[p, 4] = moment[p, 5] = 0.0
             continue
         hist = history[p]  # the view is made only for contacts (views cost refcounting)
         inv_dist = 1.0 / dist  # one division instead of four
@@ -69,9 +77,10 @@ def pair_forces(owner, partner, x, v, w, core_radius, layer, mass_inertial, law,
         dsz = (vz - u_dot * nz) * dt
         m_i, m_j = mass_inertial[i], mass_inertial[j]
         m_eff = m_i * m_j / (m_i + m_j)
-        fn, ftx, fty, ftz = law_force(law, u, u_dot, dt, core_radius[i], layer[i],
-                                      core_radius[j], layer[j], False, m_eff,
-                                      dsx, dsy, dsz, nx, ny, nz, params, hist)
+        fn, ftx, fty, ftz, mx, my, mz = law_force(
+            law, u, u_dot, dt, core_radius[i], layer[i], core_radius[j], layer[j], False, m_eff,
+            dsx, dsy, dsz, nx, ny, nz, w[i, 0] - w[j, 0], w[i, 1] - w[j, 1], w[i, 2] - w[j, 2],
+            params, hist)
         if hist[0] == 0.0:
             hist[:] = 0.0  # a forgotten contact restarts from a clean row
         force[p, 0] = ftx - fn * nx
@@ -80,6 +89,10 @@ def pair_forces(owner, partner, x, v, w, core_radius, layer, mass_inertial, law,
         moment[p, 0] = ny * ftz - nz * fty
         moment[p, 1] = nz * ftx - nx * ftz
         moment[p, 2] = nx * fty - ny * ftx
+        if couple:
+            moment[p, 3] = mx
+            moment[p, 4] = my
+            moment[p, 5] = mz
         arm[p, 0] = a_i
         arm[p, 1] = a_j
 

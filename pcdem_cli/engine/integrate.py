@@ -4,10 +4,13 @@ One fused loop over particles (parallel, each iteration writes only its own part
 
 1. gather: the pairs the particle owns (its CSR row) add +force, the pairs where it is the
    partner (second CSR) add -force, both in increasing pair order, so the sum is the same
-   on every run for a given thread count (no atomics);
+   on every run for a given thread count (no atomics); torques likewise: the lever arm times
+   n x ft on both sides, and the effects' couple (``moment`` columns 3-5, present only with
+   effects) +M on the owner, -M on the partner;
 2. walls: for the walls within reach at the last rebuild (``walls.near_walls``), the exact
    closest point (``walls.closest_point``) and the same contact law with ``wall=True``;
-   the wall-contact history lives in ``wall_history[i, w, :]``;
+   the wall-contact history lives in ``wall_history[i, w, :]``; the effects see ω_i (walls do
+   not rotate) and their couple acts on the particle;
 3. gravity m_g g with the gravitational (true) mass;
 4. local non-viscous damping (Cundall): each force and torque component is reduced by
    ``damping * |F_k|`` against the velocity component, a deposition aid that vanishes at rest;
@@ -41,6 +44,7 @@ def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gr
                       flags, row_start, partner_start, partner_pairs, force, moment, arm,
                       wall_kinds, walls, wall_near, wall_history, wall_force, law, params,
                       gravity, damping, dt, displacement2):
+    couple = moment.shape[1] > 3
     for i in prange(x.shape[0]):
         fx = mass_gravity[i] * gravity[0]
         fy = mass_gravity[i] * gravity[1]
@@ -53,6 +57,10 @@ def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gr
             tx += arm[p, 0] * moment[p, 0]
             ty += arm[p, 0] * moment[p, 1]
             tz += arm[p, 0] * moment[p, 2]
+            if couple:
+                tx += moment[p, 3]
+                ty += moment[p, 4]
+                tz += moment[p, 5]
         for k in range(partner_start[i], partner_start[i + 1]):
             p = partner_pairs[k]
             fx -= force[p, 0]
@@ -61,6 +69,10 @@ def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gr
             tx += arm[p, 1] * moment[p, 0]
             ty += arm[p, 1] * moment[p, 1]
             tz += arm[p, 1] * moment[p, 2]
+            if couple:
+                tx -= moment[p, 3]
+                ty -= moment[p, 4]
+                tz -= moment[p, 5]
         r_t = core_radius[i] + layer[i]
         for k in range(wall_kinds.shape[0]):
             if wall_near[i, k] == 0:
@@ -82,10 +94,10 @@ def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gr
             vy = v[i, 1] - walls[k, VELOCITY + 1] + dist * (w[i, 2] * nx - w[i, 0] * nz)
             vz = v[i, 2] - walls[k, VELOCITY + 2] + dist * (w[i, 0] * ny - w[i, 1] * nx)
             u_dot = vx * nx + vy * ny + vz * nz
-            fn, ftx, fty, ftz = law_force(
+            fn, ftx, fty, ftz, mx, my, mz = law_force(
                 law, u, u_dot, dt, core_radius[i], layer[i], 0.0, 0.0, True, mass_inertial[i],
                 (vx - u_dot * nx) * dt, (vy - u_dot * ny) * dt, (vz - u_dot * nz) * dt,
-                nx, ny, nz, params, hist)
+                nx, ny, nz, w[i, 0], w[i, 1], w[i, 2], params, hist)
             if hist[0] == 0.0:
                 hist[:] = 0.0
             cx, cy, cz = ftx - fn * nx, fty - fn * ny, ftz - fn * nz
@@ -95,6 +107,10 @@ def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gr
             tx += dist * (ny * ftz - nz * fty)
             ty += dist * (nz * ftx - nx * ftz)
             tz += dist * (nx * fty - ny * ftx)
+            if couple:
+                tx += mx
+                ty += my
+                tz += mz
             if walls[k, RECORD] != 0.0:
                 wall_force[i, k, 0] = cx
                 wall_force[i, k, 1] = cy

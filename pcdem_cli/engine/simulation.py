@@ -96,7 +96,7 @@ class Simulation:
         self.partner_start, self.partner_pairs = neighbors.build_partner_index(partner, p.n)
         m = partner.shape[0]
         self.force = np.zeros((m, 3))
-        self.moment = np.zeros((m, 3))
+        self.moment = np.zeros((m, contact.moment_width(self.law_name, self.params)))
         self.arm = np.zeros((m, 2))
         self.wall_near = near_walls(self.wall_kinds, self.walls, p.position, p.outer_radius,
                                     reach_skin)

@@ -1,23 +1,34 @@
 """The effects library, each against its closed form: yield (rate independent, opposite to
 the motion), shear thinning (force ∝ rate^n), capillary adhesion (4πR*γ, Derjaguin), the paste
-on the mould (walls only), and what every effect declares about itself."""
+on the mould (walls only), rolling resistance (k_r·θ up to μ_r·R*·|F_n|), and what every
+effect declares about itself."""
 
 import math
 
 import numpy as np
 import pytest
 
-from pcdem_cli.laws.effects import capillary, chain, paste_yield, shear_thinning, wall_adhesion
+from pcdem_cli.config.contact import ContactConfig
+from pcdem_cli.laws.effects import (
+    capillary,
+    chain,
+    paste_yield,
+    rolling_resistance,
+    shear_thinning,
+    wall_adhesion,
+)
 from pcdem_cli.laws.geometry import paste_overlap_volume
 
 R, T = 5e-3, 1e-3  # core radius, paste thickness (m)
 U = 1.5e-3  # layer overlap (m)
+NO_SPIN = (0.0, 0.0, 0.0)  # relative angular velocity, or torque so far
 
 
 def added(effect, params, u=U, u_dot=1e-3, wall=False):
     """Normal force the effect adds to a law force of zero."""
     fn, *_ = effect.apply(u, u_dot, 1e-4, R, T, R, T, wall, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0,
-                          0.0, 0.0, 0.0, 0.0, np.array(params, dtype=float), np.zeros(0))
+                          *NO_SPIN, 0.0, 0.0, 0.0, 0.0, *NO_SPIN, np.array(params, dtype=float),
+                          np.zeros(0))
     return fn
 
 
@@ -73,11 +84,91 @@ def test_wall_adhesion_acts_at_walls_only_against_the_sliding():
     v_u = paste_overlap_volume(U, R, T, 0.0, 0.0, True)
     ds = np.array([3e-7, -4e-7, 0.0])  # 5e-7 m in dt = 1e-4 s: 5 mm/s, far above v_reg
     out = wall_adhesion.apply(U, 0.0, 1e-4, R, T, 0.0, 0.0, True, 1.0, *ds, 0.0, 0.0, 1.0,
-                              0.0, 0.0, 0.0, 0.0, params, np.zeros(0))
+                              *NO_SPIN, 0.0, 0.0, 0.0, 0.0, *NO_SPIN, params, np.zeros(0))
     assert out[0] == pytest.approx(-1e5 * v_u, rel=1e-12)  # adhesion pulls onto the wall
-    shear = np.array(out[1:])
+    shear = np.array(out[1:4])
+    assert out[4:] == NO_SPIN  # no torque
     assert np.linalg.norm(shear) == pytest.approx(4e5 * v_u, rel=1e-9)  # rate independent
     assert shear @ ds == pytest.approx(-np.linalg.norm(shear) * np.linalg.norm(ds))  # opposes
     pair = wall_adhesion.apply(U, 0.0, 1e-4, R, T, R, T, False, 1.0, *ds, 0.0, 0.0, 1.0,
-                               0.0, 0.0, 0.0, 0.0, params, np.zeros(0))
-    assert pair == (0.0, 0.0, 0.0, 0.0)
+                               *NO_SPIN, 0.0, 0.0, 0.0, 0.0, *NO_SPIN, params, np.zeros(0))
+    assert pair == (0.0,) * 7
+
+
+# Rolling resistance: two equal spheres of outer radius R + T pressed with F_n, i rolling on j.
+MU_R, K_T, F_N = 0.1, 1.0e3, 2.0
+R_STAR = (R + T) / 2.0
+K_R = K_T * R_STAR**2  # EPSD2, β = 1
+LIMIT = MU_R * R_STAR * F_N
+
+
+def roll(spin, steps, dt=1e-3, normal=(0.0, 0.0, 1.0), hist=None, wall=False,
+         params=(MU_R, K_T, 1.0), fn=F_N):
+    """Torques (steps, 3) on i for a constant relative angular velocity ``spin``."""
+    hist = np.zeros(len(rolling_resistance.HISTORY)) if hist is None else hist
+    row = np.array(params, dtype=float)
+    out = []
+    for _ in range(steps):
+        f = rolling_resistance.apply(U, 0.0, dt, R, T, R, T, wall, 1.0, 0.0, 0.0, 0.0, *normal,
+                                     *spin, fn, 0.3, 0.0, 0.0, *NO_SPIN, row, hist)
+        assert f[:4] == (fn, 0.3, 0.0, 0.0)  # the forces pass through untouched
+        out.append(f[4:])
+    return np.array(out)
+
+
+def test_rolling_torque_grows_as_k_r_theta_then_holds_at_mu_r_r_star_f_n():
+    """Imposed rolling about y at 0.5 rad/s: M_y = -k_r·θ while below the limit, then the limit;
+    rolling back unloads elastically from there (k_r again), up to the opposite limit."""
+    dt, speed = 1e-3, 0.5
+    hist = np.zeros(3)
+    forward = roll((0.0, speed, 0.0), 400, dt, hist=hist)
+    theta = speed * dt * np.arange(1, 401)
+    np.testing.assert_allclose(forward[:, 1], -np.minimum(K_R * theta, LIMIT), rtol=1e-12)
+    assert theta[-1] > 2.0 * LIMIT / K_R  # the limit was reached, and held
+    np.testing.assert_array_equal(forward[:, [0, 2]], 0.0)
+    back = roll((0.0, -speed, 0.0), 400, dt, hist=hist)
+    np.testing.assert_allclose(back[:, 1], np.minimum(-LIMIT + K_R * theta, LIMIT), rtol=1e-12)
+
+
+def test_rolling_torque_ignores_twist_and_turns_with_the_contact():
+    # a spin about the normal is twisting, not rolling
+    np.testing.assert_array_equal(roll((0.0, 0.0, 3.0), 10), 0.0)
+    # a rigid turn of the contact normal, no relative rotation: the stored torque follows the
+    # tangent plane and keeps its magnitude
+    hist = np.zeros(3)
+    m0 = roll((0.0, 0.2, 0.0), 20, hist=hist)[-1]
+    angle = 0.3
+    n = (np.sin(angle), 0.0, np.cos(angle))
+    m1 = roll(NO_SPIN, 1, normal=n, hist=hist)[-1]
+    assert np.linalg.norm(m1) == pytest.approx(np.linalg.norm(m0), rel=1e-12)
+    assert m1 @ np.array(n) == pytest.approx(0.0, abs=1e-15)
+
+
+def test_rolling_limit_uses_r_star_of_the_outer_radii_and_the_wall_radius():
+    spin = (2.0, 0.0, 0.0)  # far past the limit in 100 steps
+    pair = roll(spin, 100)[-1]
+    assert pair[0] == pytest.approx(-LIMIT, rel=1e-12)
+    wall = roll(spin, 100, wall=True)[-1]
+    assert wall[0] == pytest.approx(-MU_R * (R + T) * F_N, rel=1e-12)  # R* = R_T,i
+    # the limit acts on |F_n| (a cohesive contact in tension resists rolling too)
+    assert roll(spin, 100, fn=-F_N)[-1][0] == pytest.approx(-LIMIT, rel=1e-12)
+    # the stiffness factor scales k_r only
+    soft = roll((0.0, 0.5, 0.0), 3, params=(MU_R, K_T, 0.25))
+    np.testing.assert_allclose(soft[:, 1], -0.25 * K_R * 0.5e-3 * np.arange(1, 4), rtol=1e-12)
+
+
+def test_zero_rolling_coefficient_gives_no_torque():
+    np.testing.assert_array_equal(roll((1.0, 2.0, 0.0), 50, params=(0.0, K_T, 1.0)), 0.0)
+
+
+def test_the_chain_returns_the_rolling_torque_and_its_forces_only_view_drops_it():
+    cfg = ContactConfig(law="hooke", effects={"rolling_resistance": {
+        "coefficient": MU_R, "tangential_stiffness_N_per_m": K_T}})
+    row = chain.pack_effects(cfg.effects)
+    hist = np.zeros(len(chain.history_names()))
+    geo = (U, 0.0, 1e-3, R, T, R, T, False, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+    out = chain.apply_effects_with_torque(*geo, 0.0, 0.5, 0.0, F_N, 0.0, 0.0, 0.0, row, hist)
+    assert out == pytest.approx((F_N, 0.0, 0.0, 0.0, 0.0, -K_R * 0.5e-3, 0.0), rel=1e-12)
+    assert chain.apply_effects(*geo, F_N, 0.0, 0.0, 0.0, row, hist) == (F_N, 0.0, 0.0, 0.0)
+    assert chain.history_names()[-3:] == tuple(f"rolling_resistance.{s}" for s in
+                                               rolling_resistance.HISTORY)

@@ -6,8 +6,11 @@ Recipe for a new effect ``<name>``:
    ``HISTORY`` and ``PARAMS`` (names of its history slots and packed parameters), ``pack(p)``
    (float64 row of len(PARAMS) from a validated ``Params``), an njit ``reach(t_i, t_j, params)``
    and an njit ``apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
-   fn, ftx, fty, ftz, params, hist) -> (fn, ftx, fty, ftz)`` that returns the forces with its
-   contribution added.
+   wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist) -> (fn, ftx, fty, ftz, mx, my, mz)``
+   that returns the forces and the torque with its contribution added. The arguments are the
+   law's (``pcdem_cli.laws``), plus (wx, wy, wz), the angular velocity of i relative to j
+   (ω_i − ω_j; ω_i at a wall), rad/s; (mx, my, mz) is the effects' torque on i so far (N·m), a
+   couple: the engine applies −M to j. An effect without a torque returns mx, my, mz as given.
 2. ``chain.py``: append the module to ``EFFECTS`` (the registry line; the chain's fixed slots
    pick it up, and a contract test fails if a module in this folder is not registered).
 3. A config switches it on with ``contact.effects: {<name>: {...its Params...}}``.

@@ -38,9 +38,9 @@ def reach(t_i, t_j, params):
 
 @njit(cache=True)
 def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
-          fn, ftx, fty, ftz, params, hist):  # fmt: skip
+          wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
     if u > 0.0:
         a, b = r_i + t_i, r_j + t_j
         r_star = a if wall else a * b / (a + b)
         fn -= 4.0 * math.pi * r_star * params[0]
-    return fn, ftx, fty, ftz
+    return fn, ftx, fty, ftz, mx, my, mz

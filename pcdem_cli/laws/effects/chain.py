@@ -9,17 +9,31 @@ Packed layout (``pack_effects``): a header of two floats per registered effect (
 parameter block in this row, offset of its history block in the effect history), then per effect
 a block ``[enabled, *params]``. Offsets live in the data, not in the compiled code, so resizing an
 effect never leaves a stale cached kernel behind. A disabled effect costs one branch.
+
+Each effect also sees the angular velocity of i relative to j and may add a torque (a couple, M
+on i and −M on j; rolling resistance): ``apply_effects_with_torque`` is what the engine calls
+and returns the forces and that torque; ``apply_effects`` is the forces-only view for callers
+whose bodies do not rotate (the single-contact driver, the two-sphere test).
 """
 
 import numpy as np
 from numba import njit
 
-from . import capillary, normal_dashpot, paste_yield, shear_thinning, wall_adhesion
+from . import (
+    capillary,
+    normal_dashpot,
+    paste_yield,
+    rolling_resistance,
+    shear_thinning,
+    wall_adhesion,
+)
 
-#: order of application; the registry
-EFFECTS = (normal_dashpot, paste_yield, shear_thinning, capillary, wall_adhesion)
+#: order of application; the registry. Rolling resistance comes last: its torque limit uses
+#: the normal force with every other effect in it.
+EFFECTS = (normal_dashpot, paste_yield, shear_thinning, capillary, wall_adhesion,
+           rolling_resistance)
 HEADER = 2  # floats per effect in the header: parameter offset, history offset
-MAX_EFFECTS = 6  # fixed slots of the compiled chain
+MAX_EFFECTS = 8  # fixed slots of the compiled chain
 N_EFFECTS = len(EFFECTS)
 if N_EFFECTS > MAX_EFFECTS:
     raise RuntimeError(f"{N_EFFECTS} effects registered; raise MAX_EFFECTS to at least that")
@@ -68,10 +82,10 @@ def reach(t_i: float, t_j: float, row: np.ndarray) -> float:
 
 @njit(cache=True)
 def _unused_slot(*args):
-    return args[15], args[16], args[17], args[18]
+    return args[18], args[19], args[20], args[21], args[22], args[23], args[24]
 
 
-_S0, _S1, _S2, _S3, _S4, _S5 = tuple(e.apply for e in EFFECTS) + (_unused_slot,) * (
+_S0, _S1, _S2, _S3, _S4, _S5, _S6, _S7 = tuple(e.apply for e in EFFECTS) + (_unused_slot,) * (
     MAX_EFFECTS - N_EFFECTS
 )
 
@@ -83,13 +97,19 @@ def _offsets(params, k):
 
 
 @njit(cache=True)
-def apply_effects(
-    u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
+def apply_effects_with_torque(
+    u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz, wx, wy, wz,
     fn, ftx, fty, ftz, params, hist,
 ):  # fmt: skip
-    """Add every enabled effect to the law's forces, in chain order; one guarded call each."""
-    geo = (u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz)
-    f = (fn, ftx, fty, ftz)
+    """Add every enabled effect to the law's forces, in chain order; one guarded call each.
+
+    (wx, wy, wz) is the angular velocity of i relative to j (ω_i − ω_j; ω_i at a wall), rad/s.
+    Returns (fn, ftx, fty, ftz, mx, my, mz): the forces with the effects added, and the
+    effects' torque M on i (N·m), which the engine applies as +M on i and −M on j (a couple:
+    it adds nothing to the forces).
+    """
+    geo = (u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz, wx, wy, wz)
+    f = (fn, ftx, fty, ftz, 0.0, 0.0, 0.0)
     if N_EFFECTS > 0:
         p, h = _offsets(params, 0)
         if params[p] != 0.0:
@@ -114,4 +134,25 @@ def apply_effects(
         p, h = _offsets(params, 5)
         if params[p] != 0.0:
             f = _S5(*geo, *f, params[p + 1 :], hist[h:])
+    if N_EFFECTS > 6:
+        p, h = _offsets(params, 6)
+        if params[p] != 0.0:
+            f = _S6(*geo, *f, params[p + 1 :], hist[h:])
+    if N_EFFECTS > 7:
+        p, h = _offsets(params, 7)
+        if params[p] != 0.0:
+            f = _S7(*geo, *f, params[p + 1 :], hist[h:])
     return f
+
+
+@njit(cache=True)
+def apply_effects(
+    u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
+    fn, ftx, fty, ftz, params, hist,
+):  # fmt: skip
+    """The forces only, for a contact whose bodies do not rotate (the single-contact driver,
+    the two-sphere test): ``apply_effects_with_torque`` at ω_rel = 0, torque dropped."""
+    fn, ftx, fty, ftz, _, _, _ = apply_effects_with_torque(
+        u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz, 0.0, 0.0, 0.0,
+        fn, ftx, fty, ftz, params, hist)  # fmt: skip
+    return fn, ftx, fty, ftz

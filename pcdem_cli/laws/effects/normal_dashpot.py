@@ -31,29 +31,8 @@ def reach(t_i, t_j, params):
 
 
 @njit(cache=True)
-def apply(
-    u,
-    u_dot,
-    dt,
-    r_i,
-    t_i,
-    r_j,
-    t_j,
-    wall,
-    m_eff,
-    dsx,
-    dsy,
-    dsz,
-    nx,
-    ny,
-    nz,
-    fn,
-    ftx,
-    fty,
-    ftz,
-    params,
-    hist,
-):
+def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
+          wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
     if u > 0.0:
         fn += params[0] * u_dot
-    return fn, ftx, fty, ftz
+    return fn, ftx, fty, ftz, mx, my, mz

@@ -42,8 +42,8 @@ def reach(t_i, t_j, params):
 
 @njit(cache=True)
 def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
-          fn, ftx, fty, ftz, params, hist):  # fmt: skip
+          wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
     if u > 0.0:
         v_u = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
         fn += params[0] * v_u * math.tanh(u_dot / params[1])
-    return fn, ftx, fty, ftz
+    return fn, ftx, fty, ftz, mx, my, mz
