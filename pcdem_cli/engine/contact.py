@@ -22,8 +22,8 @@ Compiling a law in: import its module here, add its name to ``COMPILED``, inline
 Every compiled law is part of every kernel (compile time), so only laws in use belong here.
 The Burger and Kelvin-Voigt laws are compiled in but, today, tested here only for cost.
 Numba's cache does not notice edits to the modules a kernel calls into (the laws, walls,
-this module); ``jit.drop_stale_cache`` clears the engine's cached kernels when any of those
-sources changes.
+this module); ``jit.drop_stale_cache`` clears the engine's and the laws' cached kernels when
+any of those sources changes.
 """
 
 import numpy as np

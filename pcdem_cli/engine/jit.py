@@ -7,6 +7,7 @@ a run is reproducible bit for bit for a given thread count.
 """
 
 import hashlib
+import os
 from pathlib import Path
 
 import numba
@@ -24,28 +25,44 @@ def _sources_fingerprint(folders) -> str:
     return digest.hexdigest()
 
 
+#: package folders with cached kernels that call into engine or law sources
+_GUARDED = ("engine", "laws", "laws/effects", "calibrate")
+
+
+def _cache_folder(source_folder: Path) -> Path:
+    """Where Numba keeps the cache of a source folder: beside it, or under NUMBA_CACHE_DIR in a
+    folder named as Numba names it (the folder's name and the SHA-1 of its path)."""
+    if not numba.config.CACHE_DIR:
+        return source_folder / "__pycache__"
+    digest = hashlib.sha1(str(source_folder).encode()).hexdigest()
+    return Path(numba.config.CACHE_DIR) / f"{source_folder.name}_{digest}"
+
+
 def drop_stale_cache() -> None:
-    """Delete the engine's cached kernels when any engine or law source has changed.
+    """Delete the cached kernels of the engine, the laws and their callers when any engine or
+    law source has changed.
 
     Numba checks only the source file of the cached function itself, not the functions it
-    calls from other modules (walls, contact, the laws), so an edit there would silently keep
-    the old machine code. A fingerprint of all those sources, stored beside the cache,
-    catches it. Where the cache folder cannot be written, Numba uses another one and this
-    guard does nothing.
+    calls from other modules, so an edit there would silently keep the old machine code: an
+    engine kernel calling the walls or a law, the effects chain calling an effect's ``apply``,
+    the laws calling ``tangential``, the calibration's fast loop calling the Burger law. A
+    fingerprint of the engine and law sources, stored beside the engine's cache, catches it.
+    Where the cache folder cannot be written, Numba uses another one and this guard does
+    nothing.
     """
-    engine = Path(__file__).resolve().parent
-    cache = Path(numba.config.CACHE_DIR) if numba.config.CACHE_DIR else engine / "__pycache__"
+    engine = Path(os.path.abspath(__file__)).parent
+    package = engine.parent
+    cache = _cache_folder(engine)
     stamp = cache / "engine_sources.sha256"
-    fingerprint = _sources_fingerprint([engine, engine.parent / "laws"])
+    fingerprint = _sources_fingerprint([engine, package / "laws"])
     try:
         if stamp.exists() and stamp.read_text() == fingerprint:
             return
         cache.mkdir(parents=True, exist_ok=True)
-        modules = {p.stem for p in engine.glob("*.py")}
-        for pattern in ("*.nbi", "*.nbc"):
-            for path in cache.rglob(pattern):
-                # under a shared NUMBA_CACHE_DIR, only the engine's files (named module.func-)
-                if path.name.split(".", 1)[0] in modules and "engine" in str(path.parent):
+        for folder in _GUARDED:
+            cached = _cache_folder(package / folder)
+            for pattern in ("*.nbi", "*.nbc"):
+                for path in cached.glob(pattern):
                     path.unlink(missing_ok=True)
         stamp.write_text(fingerprint)
     except OSError:

@@ -22,3 +22,8 @@ one specialisation per function object. A fixed chain compiles once, caches, and
 effect on or off, or changing its values, only changes the packed float row: no recompilation,
 and an off effect costs one load and one predictable branch per contact.
 """
+
+# The guard against stale Numba caches (``engine.jit.drop_stale_cache``, run on importing the
+# engine package) must run before the chain's cached code is first loaded: the chain's cache
+# is keyed by chain.py alone and would not notice an edit to an effect's ``apply``.
+import pcdem_cli.engine  # noqa: E402, F401
