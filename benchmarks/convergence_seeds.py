@@ -8,7 +8,8 @@ copies of it, as ``pcdem run --check-convergence`` does: default numerics, half 
 half the inertia scaling (its step shrinks by sqrt(2) with it), and, as a control, the default
 numerics on a copy whose positions are moved by 1e-9 m at random: that is no numerical change
 at all, so what it changes is the chaotic scatter of one specimen, the yardstick for the others.
-Per variant it prints the mean stress at strains 0.05, 0.10, 0.15 over the seeds that reached
+Per variant it prints the mean stress at strains 0.05, 0.10, 0.15 and the strain at 0.1 and 0.5 MPa
+(STRESSES_MPA, the rise read along the strain axis) over the seeds that reached
 them, the change of the mean against the default with its standard error from the paired
 per-seed differences, and the same for the plate displacement at the pre-load (where the strain
 axis starts) and for the mean plate load over the compaction's 10-14 s (``APPROACH_WINDOW_S``,
@@ -28,6 +29,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 STRAINS = ("0.05", "0.10", "0.15")
+STRESSES_MPA = ("0.1", "0.5")  # the rise read as the strain where it reaches these stresses
 PERTURBATION_M = 1e-9
 CONTROL = "perturbed 1e-9 m"
 APPROACH_WINDOW_S = (10.0, 14.0)
@@ -52,7 +54,7 @@ def run_seed(config: str, seed: int, control: bool, quarter: bool = False) -> di
     import numba
     import numpy as np
 
-    from pcdem_cli.analysis.press_curve import stress_at_strain
+    from pcdem_cli.analysis.press_curve import strain_at_stress, stress_at_strain
     from pcdem_cli.config.loader import load_config
     from pcdem_cli.protocols.specimen import compaction, deposition, strike_off
     from pcdem_cli.protocols.specimen.convergence import MemoryRecord
@@ -89,6 +91,8 @@ def run_seed(config: str, seed: int, control: bool, quarter: bool = False) -> di
         for e in STRAINS:
             value = stress_at_strain(curve, float(e))
             row[f"stress_{e}_MPa"] = None if value is None else value * 1e-6
+        for s in STRESSES_MPA:
+            row[f"strain_at_{s}_MPa"] = strain_at_stress(curve, float(s) * 1e6)
         rows[name] = row
     return {"seed": seed, "variants": rows}
 
@@ -125,34 +129,40 @@ def main() -> None:
         for s, fut in futures.items():
             (args.out / f"seed_{s}.json").write_text(json.dumps(fut.result(), indent=1))
     rows = [json.loads((args.out / f"seed_{s}.json").read_text()) for s in args.seeds]
-    keys = [f"stress_{e}_MPa" for e in STRAINS] + ["preload_displacement_mm", "approach_load_N"]
+    keys = ([f"stress_{e}_MPa" for e in STRAINS] + [f"strain_at_{s}_MPa" for s in STRESSES_MPA]
+            + ["preload_displacement_mm", "approach_load_N"])
     print("| seed | variant | " + " | ".join(f"stress at {e} (MPa)" for e in STRAINS)
+          + "".join(f" | strain at {s} MPa" for s in STRESSES_MPA)
           + " | pre-load at (mm) | approach load (N) | steps |")
-    print("|---|---|" + "---|" * (len(STRAINS) + 3))
+    print("|---|---|" + "---|" * (len(keys) + 1))
     for r in rows:
         for name, v in r["variants"].items():
             cells = ["-" if v.get(k) is None else f"{v[k]:.4g}" for k in keys]
             print(f"| {r['seed']} | {name} | " + " | ".join(cells) + f" | {v['steps']} |")
     print("\nChange of the mean against the default (± s.e. of the paired per-seed differences"
-          "; pre-load displacement in mm):\n")
+          "; pre-load displacement in mm, strain at a stress in absolute strain):\n")
     print("| variant | " + " | ".join(f"stress at {e}" for e in STRAINS)
+          + "".join(f" | strain at {s} MPa" for s in STRESSES_MPA)
           + " | pre-load at | approach load (N) |")
-    print("|---|" + "---|" * (len(STRAINS) + 2))
+    print("|---|" + "---|" * len(keys))
     for name in rows[0]["variants"]:
         cells = []
         for k in keys:
             c = _change(rows, name, k)
+            absolute = k == "preload_displacement_mm" or k.startswith("strain_at")
+            digits = 3 if k.startswith("strain_at") else 1
             if c is None:
                 cells.append("-")
-            elif k != "preload_displacement_mm" and name != "default":
+            elif not absolute and name != "default":
                 mean, diff, se, base, n = c
                 cells.append(f"{mean:.4g} ({diff / base:+.0%} ± {se / base:.0%}, n {n})")
-            elif k != "preload_displacement_mm":
+            elif not absolute:
                 cells.append(f"{c[0]:.4g} (n {c[4]})")
             elif name != "default":
-                cells.append(f"{c[0]:.1f} ({c[1]:+.1f} ± {c[2]:.1f})")
+                cells.append(f"{c[0]:.{digits}f} ({c[1]:+.{digits}f} ± {c[2]:.{digits}f}, "
+                             f"n {c[4]})")
             else:
-                cells.append(f"{c[0]:.1f}")
+                cells.append(f"{c[0]:.{digits}f} (n {c[4]})")
         print(f"| {name} | " + " | ".join(cells) + " |")
 
 

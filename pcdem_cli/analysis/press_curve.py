@@ -88,3 +88,18 @@ def stress_at_strain(curve: StressStrain, strain: float) -> float | None:
     if curve.strain.size < 2 or not curve.strain[0] <= strain <= curve.strain[-1]:
         return None
     return float(np.interp(strain, curve.strain, curve.stress_Pa))
+
+
+def strain_at_stress(curve: StressStrain, stress_Pa: float) -> float | None:
+    """First strain at which the curve reaches ``stress_Pa`` (linear between samples); None if
+    it never does. In the abrupt rise this is the well-conditioned reading: there a strain
+    shift of a few thousandths changes the stress at a fixed strain by a factor of two."""
+    above = np.flatnonzero(curve.stress_Pa >= stress_Pa)
+    if above.size == 0:
+        return None
+    k = int(above[0])
+    if k == 0:
+        return float(curve.strain[0])
+    s0, s1 = curve.stress_Pa[k - 1], curve.stress_Pa[k]
+    return float(curve.strain[k - 1] + (stress_Pa - s0) / (s1 - s0)
+                 * (curve.strain[k] - curve.strain[k - 1]))

@@ -23,7 +23,9 @@ from ..laws import burger
 from .two_sphere_setup import TwoSphereSetup, imposed_history
 from .two_sphere_sim import burger_response
 
-NAMES = tuple(BurgerParams.model_fields)  # alpha, beta, psi, then the four base coefficients
+#: the seven fitted values: alpha, beta, psi, then the four base coefficients (the switch
+#: elastic_recovery is a choice of the law, not a fitted value)
+NAMES = tuple(n for n, f in BurgerParams.model_fields.items() if f.annotation is not bool)
 LINEAR = 3  # the first three are fitted as they are, the rest as log10
 LOWER = np.array([0.0, 0.05, 0.0, 2.0, 2.0, 2.0, 2.0])
 UPPER = np.array([0.95, 8.0, 5.0, 12.0, 12.0, 12.0, 12.0])

@@ -49,9 +49,12 @@ class Candidate:
         return np.array([f.upper for f in self.fitted])
 
     def starts(self) -> list[np.ndarray]:
-        """Starting coordinates: each magnitude at a quarter, half and three quarters of its
-        range (the fit from the no-effect optimum must not hinge on one guess)."""
-        return [self.lower + q * (self.upper - self.lower) for q in (0.25, 0.5, 0.75)]
+        """Starting coordinates: each magnitude (log) field at a quarter, half and three
+        quarters of its range, crossed with each shape field at a quarter and three quarters
+        (the fit from the no-effect optimum must not hinge on one guess)."""
+        levels = [(0.25, 0.5, 0.75) if f.log else (0.25, 0.75) for f in self.fitted]
+        grid = np.array(np.meshgrid(*levels, indexing="ij")).reshape(len(self.fitted), -1).T
+        return [self.lower + q * (self.upper - self.lower) for q in grid]
 
 
 #: how each effect is fitted at the contact level (forces of the two-sphere test: µN to mN)
@@ -70,3 +73,28 @@ def two_sphere_candidates() -> list[Candidate]:
     """Every registered effect that applies to the two-sphere test (a contract test checks
     that each has a fitting spec here)."""
     return [TWO_SPHERE[e.NAME] for e in chain.EFFECTS if "two_sphere" in e.APPLIES_TO]
+
+
+#: how each effect is fitted at the specimen level: one magnitude each, the shape parameters
+#: kept at their defaults, because every trial costs whole specimens. A compacted bed's paste
+#: contacts carry about 1e9-1e10 N per m³ of overlapped paste (K = 1e5 times Table 2's
+#: coefficients at the press's rates), so the per-volume magnitudes span 1e8-3e11.
+SPECIMEN = {
+    "paste_yield": Candidate("paste_yield", (FittedField("yield_base_N_per_m3", 8.0, 11.5),)),
+    "shear_thinning": Candidate("shear_thinning", (
+        FittedField("coefficient_N_per_m3", 8.0, 11.5),)),
+    "capillary": Candidate("capillary", (FittedField("surface_tension_N_per_m", -2.0, 1.0),)),
+    "normal_dashpot": Candidate("normal_dashpot", (
+        FittedField("coefficient_N_s_per_m", 1.0, 5.0),)),
+    "wall_adhesion": Candidate("wall_adhesion", (FittedField("shear_base_N_per_m3", 8.0, 11.5),)),
+    "rolling_resistance": Candidate("rolling_resistance", (
+        FittedField("coefficient", -2.0, 0.0),)),
+}
+
+
+def specimen_candidates(names: list[str] | None = None) -> list[Candidate]:
+    """Every registered effect that applies to a specimen, or those of ``names``."""
+    known = [SPECIMEN[e.NAME] for e in chain.EFFECTS if "specimen" in e.APPLIES_TO]
+    if names is None:
+        return known
+    return [c for c in known if c.effect in names]

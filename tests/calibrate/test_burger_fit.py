@@ -37,9 +37,10 @@ def test_table2_parameters_are_recovered_within_their_uncertainty():
     fit = fit_curve(curve, SETUP, TEMPLATE, start, starts=12, seed=1)
     assert fit.r2 >= r_squared(model_force(TABLE2, curve, SETUP, TEMPLATE), curve.force_N) - 1e-4
     determined = [n for n in NAMES if math.isfinite(fit.std_error[n])]
-    # with Table 2 the tension peaks below ψ·F_c,max, so ψ leaves no trace in the data:
-    # the fit must say so rather than report it as known
-    assert determined == [n for n in NAMES if n != "psi"]
+    # with Table 2 the tension peaks below ψ·F_c,max, so ψ leaves no trace in the data; and
+    # the unloading recovers at least the Maxwell spring's elastic part, so an α below that
+    # share (Table 2: 0) changes nothing either: the fit must say so rather than report them
+    assert determined == [n for n in NAMES if n not in ("psi", "alpha")]
     for name in determined:
         assert abs(fit.params[name] - TABLE2[name]) <= 3.0 * fit.std_error[name] + 1e-3, name
 

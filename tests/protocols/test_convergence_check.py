@@ -4,6 +4,7 @@ resolves them."""
 
 import json
 
+import numpy as np
 import pytest
 
 from pcdem_cli.protocols.specimen.convergence import CONTROL, _changes, check_convergence
@@ -38,3 +39,24 @@ def test_changes_are_relative_to_the_default_and_the_control_is_kept_apart():
     assert result["largest_change"] == pytest.approx(0.1)  # 2.2 vs 2.0; 0.15 unreached
     assert result["control_change"] == pytest.approx(0.3)
     assert result["passed"] is False and result["resolved"] is False
+
+
+def test_the_verdict_reads_the_rise_along_the_strain_axis():
+    from pcdem_cli.analysis.press_curve import StressStrain
+    from pcdem_cli.protocols.specimen.convergence import RISE_SLOPE, log_slope, readings
+
+    strain = np.linspace(0.0, 0.15, 301)
+    # low-slope stretch (ln σ rises by 2 per unit strain) to 0.08, then a rise of slope 60
+    ln_stress = np.log(0.0127e6) + 2.0 * strain + 58.0 * np.maximum(strain - 0.08, 0.0)
+    curve = StressStrain(strain, np.exp(ln_stress), "load")
+    assert log_slope(curve, 0.05) == pytest.approx(2.0, rel=1e-6)
+    assert log_slope(curve, 0.10) == pytest.approx(60.0, rel=1e-6) and 60.0 > RISE_SLOPE
+    assert readings(curve) == ["stress_0.05_MPa", "strain_at_0.05_MPa", "strain_at_0.1_MPa",
+                              "strain_at_0.5_MPa"]
+    rows = [{"variant": "default", "stress_0.05_MPa": 1.0, "stress_0.10_MPa": 2.0,
+             "strain_at_0.1_MPa": 0.100},
+            {"variant": "half time step", "stress_0.05_MPa": 1.01, "stress_0.10_MPa": 3.0,
+             "strain_at_0.1_MPa": 0.102}]
+    result = _changes(rows, ["stress_0.05_MPa", "strain_at_0.1_MPa"])
+    assert result["largest_change"] == pytest.approx(0.02)  # the 50 % at 0.10 is not read
+    assert result["passed"] is True

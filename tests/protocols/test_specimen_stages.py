@@ -111,9 +111,11 @@ def test_after_the_deposition_every_particle_lies_in_mould_or_funnel(staged):
     s = staged.deposited
     x = s["position"]
     rho, z = np.hypot(x[:, 0], x[:, 1]), x[:, 2]
-    # every centre inside: above the bottom, within the wall radius at its height
-    wall_radius = np.where(z <= h, r, r + (r_top - r) * (z - h) / h_f)
-    assert np.all(z > 0.0) and np.all(z <= h + h_f)
+    # every centre inside: above the bottom, within the wall radius at its height; a full
+    # funnel may heap above its rim, by less than a particle
+    d_mean = 2.0 * s["outer_radius"].mean()
+    wall_radius = np.where(z <= h, r, r + (r_top - r) * np.minimum(z - h, h_f) / h_f)
+    assert np.all(z > 0.0) and np.all(z <= h + h_f + d_mean)
     assert np.all(rho < wall_radius)
     # no core crosses a wall by more than twice the core overlap the numerics aim at
     points = np.c_[rho, z]
@@ -122,7 +124,6 @@ def test_after_the_deposition_every_particle_lies_in_mould_or_funnel(staged):
         _segment_distance(points, (r, 0.0), (r, h)),  # mould
         _segment_distance(points, (r, h), (r_top, h + h_f)),  # funnel
     ])
-    d_mean = 2.0 * s["outer_radius"].mean()
     tolerance = 2.0 * staged.cfg.numerics.core_stiffness.max_core_overlap_fraction * d_mean
     assert np.all(distance >= s["core_radius"] - tolerance)
     assert np.all(z - s["core_radius"] >= -tolerance)

@@ -6,11 +6,16 @@ the specimen-to-specimen scatter, not by a numerical error. So the specimen is d
 struck off once, copied, and only the compaction, the stage the quasi-static argument is about,
 is repeated: default numerics, half the time step, half the inertia scaling (its time step
 shrinks by sqrt(2) with it). Reported: the relative change of the stress at strains 0.05, 0.10
-and 0.15; the default numerics pass when every change is below ``TOLERANCE``.
+and 0.15, and of the strain at which the curve reaches 0.05, 0.1 and 0.5 MPa (``STRESSES_MPA``). In
+the abrupt rise a strain shift of a few thousandths changes the stress at a fixed strain by a
+factor of two, so there the stress at a strain is no measure of the numerics; the verdict uses
+the stress at the strains where the default curve is still in its low-slope stretch (d ln σ/dε
+below ``RISE_SLOPE``) and the strains at the stresses. The default numerics pass when every
+change it uses is below ``TOLERANCE``.
 
 A fourth compaction is the yardstick: the default numerics on a copy whose particles are moved
 by ``PERTURBATION_M`` at random, which changes nothing numerical. A compaction is chaotic
-(docs/run.md: with the paper's α = 0 any perturbation moves the steps of the rise), so a
+(docs/run.md: the onset of the rise moves with any perturbation), so a
 numerical change no larger than the control's is not resolved by one specimen: the report
 says so, and ``benchmarks/convergence_seeds.py`` repeats the check over seeds.
 """
@@ -23,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ...analysis.press_curve import stress_at_strain
+from ...analysis.press_curve import strain_at_stress, stress_at_strain
 from ...analysis.tables import markdown, write_csv
 from ...progress import Progress
 from . import compaction, deposition, strike_off
@@ -31,6 +36,8 @@ from .run import STRAINS, prepare, press_test, simulated_curve
 from .stage import RunContext
 
 TOLERANCE = 0.05
+STRESSES_MPA = (0.05, 0.1, 0.5)
+RISE_SLOPE = 20.0  # d ln σ / dε above this: a 5 % stress change is a strain shift below 0.0025
 PERTURBATION_M = 1e-9
 CONTROL = "control: positions moved by 1e-9 m"
 
@@ -86,8 +93,10 @@ def check_convergence(cfg, out_dir: Path, config_path: str, quiet: bool = False)
         for e in STRAINS:
             value = stress_at_strain(curves[name], e)
             row[f"stress_{e:.2f}_MPa"] = None if value is None else value * 1e-6
+        for level in STRESSES_MPA:
+            row[f"strain_at_{level:g}_MPa"] = strain_at_stress(curves[name], level * 1e6)
         rows.append(row)
-    result = _changes(rows)
+    result = _changes(rows, readings(curves["default"]))
     out_dir.mkdir(parents=True, exist_ok=True)
     write_csv(out_dir / "convergence.csv", rows)
     (out_dir / "convergence.md").write_text(
@@ -98,24 +107,47 @@ def check_convergence(cfg, out_dir: Path, config_path: str, quiet: bool = False)
     return result
 
 
-def _relative(rows: list[dict], names) -> float | None:
+def log_slope(curve, strain: float, half_width: float = 0.005) -> float | None:
+    """d ln σ / dε of ``curve`` around ``strain`` (None where the curve does not cover it)."""
+    low = stress_at_strain(curve, max(strain - half_width, 0.0))
+    high = stress_at_strain(curve, strain + half_width)
+    if low is None or high is None or low <= 0.0:
+        return None
+    return math.log(high / low) / (strain + half_width - max(strain - half_width, 0.0))
+
+
+def readings(default_curve) -> list[str]:
+    """The row keys the verdict uses (module docstring): stresses at strains of the low-slope
+    stretch, strains at stresses."""
+    keys = []
+    for e in STRAINS:
+        slope = log_slope(default_curve, e)
+        if slope is not None and slope <= RISE_SLOPE:
+            keys.append(f"stress_{e:.2f}_MPa")
+    return keys + [f"strain_at_{level:g}_MPa" for level in STRESSES_MPA]
+
+
+def _relative(rows: list[dict], names, keys) -> float | None:
     base = rows[0]
     changes = []
     for row in rows:
         if row["variant"] not in names:
             continue
-        for e in STRAINS:
-            key = f"stress_{e:.2f}_MPa"
-            if base[key] is not None and row[key] is not None and base[key] > 0.0:
+        for key in keys:
+            if base.get(key) is not None and row.get(key) is not None and base[key] > 0.0:
                 changes.append(abs(row[key] - base[key]) / base[key])
     return max(changes) if changes else None
 
 
-def _changes(rows: list[dict]) -> dict:
+def _changes(rows: list[dict], keys: list[str] | None = None) -> dict:
+    """Largest relative change of ``keys`` (default: every stress and strain reading)."""
+    if keys is None:
+        keys = [k for k in rows[0] if k.startswith(("stress_", "strain_at_"))]
     numerical = [r["variant"] for r in rows[1:] if r["variant"] != CONTROL]
-    largest = _relative(rows, numerical)
-    control = _relative(rows, [CONTROL])
+    largest = _relative(rows, numerical, keys)
+    control = _relative(rows, [CONTROL], keys)
     return {"largest_change": largest, "control_change": control, "tolerance": TOLERANCE,
+            "readings": keys,
             "passed": None if largest is None else largest < TOLERANCE,
             "resolved": None if largest is None or control is None else largest > control}
 
@@ -124,10 +156,12 @@ def verdict(result: dict) -> str:
     """The result in one paragraph."""
     largest, control = result["largest_change"], result["control_change"]
     if largest is None:
-        return "No strain of the summary was reached by the default and a variant."
-    text = (f"Largest relative change of the stress at strains "
-            f"{', '.join(f'{e:.2f}' for e in STRAINS)} from halving the step or the inertia "
-            f"scaling: {largest:.3g} (tolerance {TOLERANCE:g}; passed: {result['passed']}).")
+        return "No reading of the summary was reached by the default and a variant."
+    used = ", ".join(k.replace("_MPa", " MPa").replace("_", " ")
+                     for k in result.get("readings", []))
+    text = (f"Largest relative change of the readings ({used}) from halving the step or the "
+            f"inertia scaling: {largest:.3g} (tolerance {TOLERANCE:g}; passed: "
+            f"{result['passed']}).")
     if control is not None:
         text += (f" The same numerics on a copy moved by {PERTURBATION_M:g} m change it by "
                  f"{control:.3g}: ")
