@@ -1,4 +1,4 @@
-"""`pcdem diagnose shyshko`: where the contact law misses, which effect explains it."""
+"""`pcdem diagnose shyshko|compaction`: where the model misses, which effect explains it."""
 
 from pathlib import Path
 
@@ -48,3 +48,53 @@ def shyshko(
         typer.echo(f"  {r['effect']:<15} held-out gap {r['gap_heldout_before']:.4f} -> "
                    f"{r['gap_heldout_after']:.4f}  ({r['decision']})")
     typer.echo(f"named effect: {d.named_effect or 'none'}\nwrote {out}/" + ", ".join(written))
+
+
+@diagnose_app.command("compaction")
+def compaction(
+    config: Path = typer.Option(..., "--config", help="mix config (YAML)"),
+    measured: Path = typer.Option(..., "--measured", help="folder of measured specimens, one "
+                                  "CSV each (raw press log, processed or digitised)"),
+    out: Path = typer.Option(Path("results/diagnosis_compaction"), "--out",
+                             help="output folder"),
+    seeds: int = typer.Option(3, "--seeds", min=1, max=50, help="simulated specimens per "
+                              "trial, for the fit half and again for the held-out half"),
+    effects: list[str] = typer.Option([], "--candidate", help="only this candidate effect, "
+                                      "repeatable; default: every one that applies"),
+    trials: int = typer.Option(4, "--trials", min=3, max=12, help="coarse trials per "
+                               "candidate over its range (then two refinements)"),
+    measurement_error: float | None = typer.Option(
+        None, "--measurement-error", min=0.0, help="stated relative error of the measured "
+        "stress (e.g. 0.1); default: the scatter of the measured specimens"),
+    workers: int | None = typer.Option(None, "--workers", min=1, help="processes "
+                                       "(default: the cores)"),
+    quiet: bool = typer.Option(False, "--quiet", help="no progress display"),
+) -> None:
+    """Simulate the mix, map where its curves miss the measured ones, try every candidate
+    effect (fitted on half the specimens, judged on the other half and on fresh seeds) and
+    name the one that explains the gap (or none)."""
+    from ..config import load_config
+    from ..diagnose.candidates import SPECIMEN, specimen_candidates
+    from ..diagnose.compaction import diagnose_compaction, split_measured
+    from ..diagnose.compaction_outputs import write_compaction_diagnosis
+    from ..errors import UserError
+    from .report import read_measured_or_fail
+
+    cfg = load_config(config)
+    unknown = [e for e in effects if e not in SPECIMEN]
+    if unknown:
+        raise UserError(f"--candidate {unknown[0]!r}: allowed "
+                        f"{', '.join(c.effect for c in specimen_candidates())}")
+    meas = read_measured_or_fail(measured)
+    split_measured(meas)  # too few specimens fails before any simulation
+    say = None if quiet else (lambda line: typer.echo(line, err=True))
+    d = diagnose_compaction(cfg, meas, seeds, effects or None, trials, measurement_error,
+                            workers, say)
+    written = write_compaction_diagnosis(d, out, str(config), str(measured))
+    for x in d.disagreements:
+        typer.echo(f"  misses: {x['description']}")
+    for r in d.candidates:
+        typer.echo(f"  {r['effect']:<19} held-out gap {r['gap_heldout_before']:.3f} -> "
+                   f"{r['gap_heldout_after']:.3f}  ({r['decision']})")
+    typer.echo(f"named effect: {d.named_effect or 'none'} ({d.simulated_specimens} specimens)"
+               f"\nwrote {out}/" + ", ".join(written))

@@ -1,5 +1,5 @@
-"""`pcdem synth shyshko`: measured-like two-sphere data, from an independent physical model or
-from pcdem's own law with chosen effects hidden in it."""
+"""`pcdem synth shyshko|compaction`: measured-like data, from an independent physical model or
+from pcdem's own model with chosen effects hidden in it."""
 
 import json
 from pathlib import Path
@@ -56,3 +56,40 @@ def shyshko(
     (out / "recipe.json").write_text(json.dumps(meta, indent=2), encoding="utf-8")
     plot_two_sphere(data, out / "shyshko_reference.png", title)
     typer.echo(f"wrote {out}/shyshko_reference.csv, recipe.json, shyshko_reference.png")
+
+
+@synth_app.command("compaction")
+def compaction(
+    config: Path = typer.Option(..., "--config", help="mix config (YAML)"),
+    out: Path = typer.Option(Path("results/synth_compaction"), "--out", help="output folder"),
+    effect: list[str] = typer.Option([], "--effect", help="NAME=VALUE (its first parameter) or "
+                                     "NAME.FIELD=VALUE, repeatable; none: the model as it is"),
+    specimens: int = typer.Option(4, "--specimens", min=1, max=100),
+    first_seed: int = typer.Option(1001, "--first-seed", help="seed of the first specimen "
+                                   "(keep clear of the seeds a diagnosis simulates)"),
+    noise: float = typer.Option(0.0, "--noise", min=0.0, help="measurement noise s.d. of "
+                                "ln(stress) per sample (0.02: about 2 %)"),
+    workers: int | None = typer.Option(None, "--workers", min=1),
+) -> None:
+    """Compaction curves of pcdem specimens with chosen effects hidden in them, one processed
+    CSV (strain, stress_MPa) per specimen, as ``--measured`` folders are read."""
+    from ..analysis.compaction_plot import plot_compaction
+    from ..analysis.envelope import ensemble
+    from ..config import load_config
+    from ..synth.compaction_model import CompactionRecipe, make_compaction_data, write_processed
+    from ..synth.two_sphere_model import parse_effects
+
+    cfg = load_config(config)
+    recipe = CompactionRecipe(parse_effects(effect), specimens, first_seed, noise)
+    curves = make_compaction_data(cfg, recipe, workers)
+    out.mkdir(parents=True, exist_ok=True)
+    for seed, c in zip(recipe.seeds, curves, strict=True):
+        write_processed(c, out / f"specimen_{seed}.csv")
+    meta = {"config": str(config), "mix": cfg.name, "recipe": recipe.describe(),
+            "versions": versions()}
+    (out / "recipe.json").write_text(json.dumps(meta, indent=2), encoding="utf-8")
+    hidden = ", ".join(recipe.effects) or "no effect"
+    plot_compaction(out / "synthetic.png", f"{cfg.name}: pcdem + {hidden} (synthetic)",
+                    ensemble(curves))
+    typer.echo(f"wrote {len(curves)} specimens to {out}/ (specimen_<seed>.csv, recipe.json, "
+               "synthetic.png)")

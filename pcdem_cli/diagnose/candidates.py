@@ -85,7 +85,7 @@ SPECIMEN = {
         FittedField("coefficient_N_per_m3", 8.0, 11.5),)),
     "capillary": Candidate("capillary", (FittedField("surface_tension_N_per_m", -2.0, 1.0),)),
     "normal_dashpot": Candidate("normal_dashpot", (
-        FittedField("coefficient_N_s_per_m", 1.0, 5.0),)),
+        FittedField("coefficient_N_s_per_m", -1.0, 2.5),)),
     "wall_adhesion": Candidate("wall_adhesion", (FittedField("shear_base_N_per_m3", 8.0, 11.5),)),
     "rolling_resistance": Candidate("rolling_resistance", (
         FittedField("coefficient", -2.0, 0.0),)),

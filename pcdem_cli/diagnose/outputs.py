@@ -108,7 +108,10 @@ def plot_residual_map(d: Diagnosis, path: Path) -> None:
     plt.close(fig)
 
 
-def plot_candidates(d: Diagnosis, path: Path) -> None:
+def plot_candidates(d, path: Path,
+                    xlabel: str = "held-out gap: rms residual / peak force") -> None:
+    """Held-out gap per candidate against the no-effect gap and the noise (any diagnosis
+    with ``candidates``, ``gap_before``, ``noise`` and ``named_effect``)."""
     rows = d.candidates
     fig, ax = plt.subplots(figsize=(6.4, 0.55 * len(rows) + 1.6), constrained_layout=True)
     y = np.arange(len(rows))
@@ -119,7 +122,7 @@ def plot_candidates(d: Diagnosis, path: Path) -> None:
     ax.axvline(d.noise, color="k", ls=":", label="noise")
     ax.set_yticks(y, [r["effect"] for r in rows])
     ax.invert_yaxis()
-    ax.set_xlabel("held-out gap: rms residual / peak force")
+    ax.set_xlabel(xlabel)
     ax.legend(fontsize=8)
     ax.set_title(f"candidates (green: named{'' if d.named_effect else ' — none'}; blue: "
                  "passes; grey: rejected)", fontsize=9)

@@ -1,0 +1,188 @@
+"""Files of a specimen-level diagnosis: ``diagnosis.json``, the mix config with the named effect
+on, tables, the residual map, the candidate ranking, the curves before and after, ``report.md``.
+"""
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+
+from ..analysis.tables import markdown, write_csv  # noqa: E402
+from ..provenance import versions  # noqa: E402
+from ..units import MPA  # noqa: E402
+from . import compaction_map as cmap  # noqa: E402
+from . import select  # noqa: E402
+from .compaction import CompactionDiagnosis  # noqa: E402
+from .outputs import plot_candidates  # noqa: E402
+
+GAP_LABEL = "held-out gap: rms of ln(measured / model stress)"
+
+
+def write_compaction_diagnosis(d: CompactionDiagnosis, out: Path, config_path: str,
+                               measured_label: str) -> list[str]:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "diagnosis.json").write_text(
+        json.dumps(summary(d, config_path, measured_label), indent=2) + "\n", encoding="utf-8")
+    (out / "diagnosed_config.yaml").write_text(config_yaml(d, config_path), encoding="utf-8")
+    write_csv(out / "candidates.csv", [
+        {"effect": r["effect"], "params": json.dumps(r["params"]),
+         **{k: r[k] for k in ("gap_fit_before", "gap_fit_after", "gap_heldout_before",
+                              "gap_heldout_after", "score", "decision")}}
+        for r in d.candidates])
+    write_csv(out / "disagreement.csv", d.disagreement_rows)
+    plot_residual_map(d, out / "residual_map.png")
+    plot_candidates(d, out / "candidates.png", GAP_LABEL)
+    plot_curves(d, out / "curves.png")
+    (out / "report.md").write_text(report(d, config_path, measured_label), encoding="utf-8")
+    return ["diagnosis.json", "diagnosed_config.yaml", "candidates.csv", "disagreement.csv",
+            "residual_map.png", "candidates.png", "curves.png", "report.md"]
+
+
+def summary(d: CompactionDiagnosis, config_path: str, measured_label: str) -> dict:
+    return {
+        "config": config_path,
+        "measured": measured_label,
+        "experiment": "compaction",
+        "mix": d.mix,
+        "measured_fit": [m.name for m in d.measured_fit],
+        "measured_heldout": [m.name for m in d.measured_heldout],
+        "seeds_fit": d.seeds_fit,
+        "seeds_heldout": d.seeds_heldout,
+        "strain_range": [0.0, float(d.grid[-1])],
+        "stated_error": d.stated_error,
+        "noise": d.noise,
+        "disagreements": d.disagreements,
+        "candidates": [{k: r[k] for k in ("effect", "params", "gap_fit_before", "gap_fit_after",
+                                          "gap_heldout_before", "gap_heldout_after", "score",
+                                          "decision")} for r in d.candidates],
+        "named_effect": d.named_effect,
+        "gap_before": d.gap_before,
+        "gap_after": d.gap_after,
+        "simulated_specimens": d.simulated_specimens,
+        "failures": d.failures,
+        "rules": {"min_score_drop": select.MIN_BIC_DROP,
+                  "max_heldout_ratio": select.MAX_HELDOUT_RATIO,
+                  "min_gap_over_noise": select.MIN_GAP_OVER_NOISE,
+                  "stretch_mean_over_noise": cmap.MEAN_SE,
+                  "stretch_same_sign_share": cmap.SAME_SIGN},
+        "versions": versions(),
+    }
+
+
+def config_yaml(d: CompactionDiagnosis, config_path: str) -> str:
+    """A mix config extending the diagnosed one with the named effect on (nothing else)."""
+    head = (f"# {d.mix} with the effect named by 'pcdem diagnose compaction' "
+            f"({d.named_effect or 'none named: the config as it was'})\n")
+    body = {"extends": str(Path(config_path).resolve())}
+    if d.named_effect is not None:
+        params = next(r["params"] for r in d.candidates if r["effect"] == d.named_effect)
+        body["contact"] = {"effects": {d.named_effect: params}}
+    return head + yaml.safe_dump(body, sort_keys=False)
+
+
+def _named_row(d: CompactionDiagnosis):
+    return next((r for r in d.candidates if r["effect"] == d.named_effect), None)
+
+
+def plot_residual_map(d: CompactionDiagnosis, path: Path) -> None:
+    fig, ax = plt.subplots(figsize=(6.4, 3.6), constrained_layout=True)
+    res = d.base_fit
+    ax.fill_between(res.strain, -cmap.MEAN_SE * res.noise, cmap.MEAN_SE * res.noise,
+                    color="0.85", lw=0, label=f"noise ± {cmap.MEAN_SE:g} s.e.")
+    ax.plot(res.strain, res.value, color="C3", lw=1.5, label="model as configured (fit half)")
+    ax.plot(d.base_heldout.strain, d.base_heldout.value, color="C3", lw=1, ls="--",
+            label="model as configured (held out)")
+    for name, _, (low, high) in cmap.stretches(res.strain):
+        ax.axvline(high, color="k", lw=0.4)
+        ax.text(0.5 * (low + high), 0.98, name, transform=ax.get_xaxis_transform(),
+                ha="center", va="top", fontsize=7)
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.set_xlabel("strain")
+    ax.set_ylabel("ln(measured / model stress)")
+    ax.set_title(f"{d.mix}: where the model misses (above 0: model too soft)", fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+def _geometric_mean(curves, grid) -> np.ndarray:
+    return np.exp(cmap.log_ensemble(curves, grid).mean)
+
+
+def plot_curves(d: CompactionDiagnosis, path: Path) -> None:
+    fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.0), sharey=True, constrained_layout=True)
+    grid = d.grid
+    for ax, half, measured in zip(axes, ("fit", "heldout"), (d.measured_fit,
+                                                            d.measured_heldout), strict=True):
+        for k, m in enumerate(measured):
+            ax.plot(m.curve.strain, m.curve.stress_Pa / MPA, color="0.6", lw=0.8,
+                    label="measured specimens" if k == 0 else None)
+        before = _geometric_mean(d.curves[None][half], grid)
+        ax.plot(grid, before / MPA, color="C3", lw=1.6, label="model as configured")
+        if d.named_effect is not None:
+            after = _geometric_mean(d.curves[d.named_effect][half], grid)
+            ax.plot(grid, after / MPA, color="C2", lw=1.6, label=f"+ {d.named_effect}")
+        seeds = d.seeds_fit if half == "fit" else d.seeds_heldout
+        ax.set_title(f"{'fit' if half == 'fit' else 'held-out'} half (seeds "
+                     f"{seeds[0]}-{seeds[-1]}, geometric mean)", fontsize=9)
+        ax.set_yscale("log")
+        ax.set_xlabel("strain")
+        ax.grid(True, alpha=0.3, which="both")
+        ax.legend(fontsize=7, loc="upper left")
+    axes[0].set_ylabel("stress (MPa)")
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+def report(d: CompactionDiagnosis, config_path: str, measured_label: str) -> str:
+    lines = [
+        f"# Diagnosis of {d.mix} on its compaction curves", "",
+        f"Config: `{config_path}`. Measured: {measured_label}; fitted on "
+        f"{', '.join(m.name for m in d.measured_fit)} with simulated seeds "
+        f"{d.seeds_fit[0]}-{d.seeds_fit[-1]}, judged on "
+        f"{', '.join(m.name for m in d.measured_heldout)} with seeds "
+        f"{d.seeds_heldout[0]}-{d.seeds_heldout[-1]} ({d.simulated_specimens} simulated "
+        f"specimens in all). Compared: ln(stress) on strains 0-{d.grid[-1]:.3f}; noise from "
+        + ("the specimen scatter" if d.stated_error is None else
+           f"a stated measurement error of {100 * d.stated_error:g} %")
+        + f" ({d.noise:.3f} in ln(stress)).", "",
+        "## Where the model misses", "",
+    ]
+    lines += [f"- {x['description']}" for x in d.disagreements] or ["- nowhere beyond the "
+                                                                     "noise"]
+    lines += ["", "![residual map](residual_map.png)", "", "## Candidate effects", "",
+              markdown([{"effect": r["effect"],
+                         "fitted": ", ".join(f"{k} = {v:.3g}" for k, v in r["params"].items()),
+                         "gap fit before/after": f"{r['gap_fit_before']:.3f} / "
+                                                 f"{r['gap_fit_after']:.3f}",
+                         "gap held-out before/after": f"{r['gap_heldout_before']:.3f} / "
+                                                      f"{r['gap_heldout_after']:.3f}",
+                         "Δ score (fit)": f"{r['score']:.1f}", "decision": r["decision"]}
+                        for r in d.candidates]) if d.candidates else "(no candidate ran)",
+              "Gap: rms over the strain grid of ln(measured / model stress). Score: "
+              "χ² + k·ln(n) with the noise above and n the independent strain points "
+              f"(every {cmap.DECORRELATION_STRAIN:g}). A candidate is named only if its score "
+              f"drops by more than {select.MIN_BIC_DROP:g}, its held-out gap is at most "
+              f"{select.MAX_HELDOUT_RATIO:g} of the model's as configured, and that gap "
+              f"exceeds {select.MIN_GAP_OVER_NOISE:g} × the noise.", "",
+              "![candidates](candidates.png)", "", "## Decision", ""]
+    row = _named_row(d)
+    if row is not None:
+        lines.append(f"**{d.named_effect}** explains the gap: the held-out gap falls from "
+                     f"{d.gap_before:.3f} to {d.gap_after:.3f} (noise {d.noise:.3f}). "
+                     "`diagnosed_config.yaml` extends the config with the effect on.")
+    else:
+        lines.append(("No single candidate explains the gap" if d.gap_before >
+                      select.MIN_GAP_OVER_NOISE * d.noise else
+                      "The model fits within the noise: no effect is needed")
+                     + f" (held-out gap {d.gap_before:.3f}, noise {d.noise:.3f}).")
+    if d.failures:
+        lines += ["", "Trials the numerics could not follow (left out of the fit):", ""]
+        lines += [f"- {m}" for m in d.failures]
+    lines += ["", "![curves](curves.png)", ""]
+    return "\n".join(lines)

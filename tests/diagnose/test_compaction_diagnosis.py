@@ -1,0 +1,106 @@
+"""The specimen-level diagnosis at reduced size (the small G0.22 specimen of the protocol
+tests, a few dozen spheres, about a second each), its files and the command's user errors.
+
+A specimen of a few dozen spheres scatters by a factor of about 1.5 in stress from seed to
+seed, so a paste yield stress that triples the stress of some specimens is within the noise
+of three against three: the diagnosis must say so and name nothing rather than fit the
+scatter. The full-size case, where a hidden effect is named, is a documented benchmark
+(docs/diagnose.md)."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from pcdem_cli.diagnose.compaction import diagnose_compaction
+from pcdem_cli.diagnose.compaction_outputs import write_compaction_diagnosis
+from pcdem_cli.io.compaction_csv import MeasuredSpecimen, read_measured
+from pcdem_cli.synth.compaction_model import CompactionRecipe, make_compaction_data, write_processed
+from tests.conftest import CONFIGS
+from tests.protocols.conftest import SMALL, small_config
+
+HIDDEN = {"paste_yield": {"yield_base_N_per_m3": 1.0e10}}
+CANDIDATES = ["capillary"]
+
+
+@pytest.fixture(scope="module")
+def small_cfg():
+    return small_config()
+
+
+@pytest.fixture(scope="module")
+def measured(small_cfg, tmp_path_factory):
+    """Six "measured" specimens with the yield stress on, written and read back as CSV."""
+    folder = tmp_path_factory.mktemp("measured")
+    recipe = CompactionRecipe(HIDDEN, specimens=6, noise_fraction=0.02)
+    for seed, curve in zip(recipe.seeds, make_compaction_data(small_cfg, recipe, 2),
+                           strict=True):
+        write_processed(curve, folder / f"specimen_{seed}.csv")
+    return folder, read_measured(folder)
+
+
+@pytest.fixture(scope="module")
+def diagnosis(small_cfg, measured):
+    return diagnose_compaction(small_cfg, measured[1], seeds=2, candidates=CANDIDATES,
+                               trials=3, workers=2)
+
+
+def test_within_the_specimen_scatter_nothing_is_named(diagnosis):
+    d = diagnosis
+    assert [m.name for m in d.measured_fit] == ["specimen_1001", "specimen_1003",
+                                                "specimen_1005"]
+    assert d.seeds_fit == [1, 2] and d.seeds_heldout == [3, 4]
+    assert d.noise > 0.2  # a few dozen spheres: tens of per cent from seed to seed
+    assert d.gap_before < 1.5 * d.noise
+    assert d.named_effect is None and d.gap_after == d.gap_before
+    (row,) = d.candidates
+    assert row["effect"] == "capillary" and "within the noise" in row["decision"]
+    # 2 × 2 seeds for the model as configured, then 3 trials + at most 2 refinements + the
+    # held-out half for the one candidate
+    assert 2 * 2 + (3 + 1 + 1) * 2 <= d.simulated_specimens <= 2 * 2 + (3 + 2 + 1) * 2
+
+
+def test_the_files_of_the_diagnosis(diagnosis, tmp_path):
+    written = write_compaction_diagnosis(diagnosis, tmp_path, "small.yaml", "measured/")
+    for name in written:
+        assert (tmp_path / name).stat().st_size > 0
+    summary = json.loads((tmp_path / "diagnosis.json").read_text())
+    assert summary["named_effect"] is None
+    assert {"disagreements", "candidates", "gap_before", "gap_after"} <= set(summary)
+    assert set(summary["candidates"][0]) >= {"effect", "params", "gap_fit_before",
+                                             "gap_fit_after", "gap_heldout_before",
+                                             "gap_heldout_after", "score"}
+    config = yaml.safe_load((tmp_path / "diagnosed_config.yaml").read_text())
+    assert config == {"extends": str(Path("small.yaml").resolve())}  # nothing switched on
+    assert "fits within the noise: no effect is needed" in (tmp_path / "report.md").read_text()
+
+
+def _pcdem(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "pcdem_cli", *args], capture_output=True,
+                          text=True, cwd=cwd)
+
+
+def test_user_errors_are_one_line_with_exit_code_2(measured, tmp_path):
+    config = tmp_path / "small.yaml"
+    config.write_text(yaml.safe_dump({"extends": str(CONFIGS / "G022.yaml"), **SMALL}))
+    one = tmp_path / "one"
+    one.mkdir()
+    (one / "a.csv").write_text((measured[0] / "specimen_1001.csv").read_text())
+    r = _pcdem("diagnose", "compaction", "--config", str(config), "--measured", str(one),
+               cwd=tmp_path)
+    assert r.returncode == 2 and "at least two measured specimens" in r.stderr
+    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    r = _pcdem("diagnose", "compaction", "--config", str(config), "--measured",
+               str(measured[0]), "--candidate", "magic", cwd=tmp_path)
+    assert r.returncode == 2 and "--candidate 'magic': allowed" in r.stderr
+
+
+def test_split_is_alternate_by_name():
+    from pcdem_cli.diagnose.compaction import split_measured
+
+    fake = [MeasuredSpecimen(n, "processed", None) for n in ("c", "a", "d", "b")]
+    fit, held = split_measured(fake)
+    assert [m.name for m in fit] == ["a", "c"] and [m.name for m in held] == ["b", "d"]
