@@ -164,11 +164,11 @@ def diagnose_compaction(cfg: MixConfig, measured: list[MeasuredSpecimen], seeds:
     meas_held = cmap.log_ensemble([m.curve for m in held_m], grid, stated_error)
     cands = [c for c in specimen_candidates(candidates) if c.effect not in cfg.contact.effects]
     sim = Simulator(workers, progress, 2 * seeds + len(cands) * (trials + 3) * seeds)
-    base_fit_curves, base_held_curves = (sim.curves([cfg], s, "model as configured")[0]
-                                         for s in (seeds_fit, seeds_held))
-    if base_fit_curves is None or base_held_curves is None:
+    (base_curves,) = sim.curves([cfg], seeds_fit + seeds_held, "model as configured")
+    if base_curves is None:
         raise UserError(f"{cfg.name}: the model as configured does not run: "
                         + "; ".join(sim.failures))
+    base_fit_curves, base_held_curves = base_curves[:seeds], base_curves[seeds:]
     base_fit = _residual(meas_fit, base_fit_curves, grid)
     base_held = _residual(meas_held, base_held_curves, grid)
     rows_map = cmap.disagreement_map(base_fit, cfg.name)

@@ -18,6 +18,9 @@ import math
 
 import numpy as np
 
+#: what diagnosis.json keeps of each candidate row, at both levels
+CANDIDATE_KEYS = ("effect", "params", "gap_fit_before", "gap_fit_after", "gap_heldout_before",
+                  "gap_heldout_after", "score", "decision")
 MIN_BIC_DROP = 10.0  # "very strong" evidence on the usual scale
 MAX_HELDOUT_RATIO = 0.9
 MIN_GAP_OVER_NOISE = 1.5
