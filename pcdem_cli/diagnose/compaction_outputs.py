@@ -101,7 +101,7 @@ def plot_residual_map(d: CompactionDiagnosis, path: Path) -> None:
                 ha="center", va="top", fontsize=7)
     ax.axhline(0.0, color="k", lw=0.5)
     ax.set_xlabel("strain")
-    ax.set_ylabel("ln(measured / model stress)")
+    ax.set_ylabel("ln(measured / model stress),\nread across the curve in the rise")
     ax.set_title(f"{d.mix}: where the model misses (above 0: model too soft)", fontsize=9)
     ax.legend(fontsize=7, loc="lower left")
     fig.savefig(path, dpi=150)
