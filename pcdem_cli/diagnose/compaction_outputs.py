@@ -12,13 +12,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from ..analysis.tables import markdown, write_csv  # noqa: E402
+from ..analysis.tables import write_csv  # noqa: E402
 from ..provenance import versions  # noqa: E402
 from ..units import MPA  # noqa: E402
 from . import compaction_map as cmap  # noqa: E402
 from . import select  # noqa: E402
 from .compaction import CompactionDiagnosis  # noqa: E402
-from .outputs import plot_candidates  # noqa: E402
+from .outputs import candidate_table, plot_candidates  # noqa: E402
 
 GAP_LABEL = "held-out gap: rms of ln(measured / model stress)"
 
@@ -29,11 +29,9 @@ def write_compaction_diagnosis(d: CompactionDiagnosis, out: Path, config_path: s
     (out / "diagnosis.json").write_text(
         json.dumps(summary(d, config_path, measured_label), indent=2) + "\n", encoding="utf-8")
     (out / "diagnosed_config.yaml").write_text(config_yaml(d, config_path), encoding="utf-8")
-    write_csv(out / "candidates.csv", [
-        {"effect": r["effect"], "params": json.dumps(r["params"]),
-         **{k: r[k] for k in ("gap_fit_before", "gap_fit_after", "gap_heldout_before",
-                              "gap_heldout_after", "score", "decision")}}
-        for r in d.candidates])
+    write_csv(out / "candidates.csv", [{**{k: r[k] for k in select.CANDIDATE_KEYS},
+                                        "params": json.dumps(r["params"])}
+                                       for r in d.candidates])
     write_csv(out / "disagreement.csv", d.disagreement_rows)
     plot_residual_map(d, out / "residual_map.png")
     plot_candidates(d, out / "candidates.png", GAP_LABEL)
@@ -154,14 +152,8 @@ def report(d: CompactionDiagnosis, config_path: str, measured_label: str) -> str
     lines += [f"- {x['description']}" for x in d.disagreements] or ["- nowhere beyond the "
                                                                      "noise"]
     lines += ["", "![residual map](residual_map.png)", "", "## Candidate effects", "",
-              markdown([{"effect": r["effect"],
-                         "fitted": ", ".join(f"{k} = {v:.3g}" for k, v in r["params"].items()),
-                         "gap fit before/after": f"{r['gap_fit_before']:.3f} / "
-                                                 f"{r['gap_fit_after']:.3f}",
-                         "gap held-out before/after": f"{r['gap_heldout_before']:.3f} / "
-                                                      f"{r['gap_heldout_after']:.3f}",
-                         "Δ score (fit)": f"{r['score']:.1f}", "decision": r["decision"]}
-                        for r in d.candidates]) if d.candidates else "(no candidate ran)",
+              candidate_table(d.candidates, 3, "Δ score (fit)") if d.candidates
+              else "(no candidate ran)",
               "Gap: rms over the strain grid of ln(measured / model stress). Score: "
               "χ² + k·ln(n) with the noise above and n the independent strain points "
               f"(every {cmap.DECORRELATION_STRAIN:g}). A candidate is named only if its score "

@@ -151,6 +151,19 @@ def plot_curves(d: Diagnosis, path: Path) -> None:
     plt.close(fig)
 
 
+def candidate_table(rows: list[dict], digits: int, score_label: str) -> str:
+    """The ranked candidates as a Markdown table (both levels of the diagnosis)."""
+    def pair(r, key):
+        return f"{r[key + '_before']:.{digits}f} / {r[key + '_after']:.{digits}f}"
+
+    return markdown([{"effect": r["effect"],
+                      "fitted": ", ".join(f"{k} = {v:.3g}" for k, v in r["params"].items()),
+                      "gap fit before/after": pair(r, "gap_fit"),
+                      "gap held-out before/after": pair(r, "gap_heldout"),
+                      score_label: f"{r['score']:.1f}", "decision": r["decision"]}
+                     for r in rows])
+
+
 def report(d: Diagnosis, data_label: str) -> str:
     fit = ", ".join(f"{s:g}" for s in d.fit_speeds)
     held = ", ".join(f"{s:g}" for s in d.heldout_speeds)
@@ -166,14 +179,7 @@ def report(d: Diagnosis, data_label: str) -> str:
     else:
         lines.append("- nowhere beyond the noise")
     lines += ["", "![residual map](residual_map.png)", "", "## Candidate effects", "",
-              markdown([{"effect": r["effect"],
-                         "fitted": ", ".join(f"{k} = {v:.3g}" for k, v in r["params"].items()),
-                         "gap fit before/after": f"{r['gap_fit_before']:.4f} / "
-                                                 f"{r['gap_fit_after']:.4f}",
-                         "gap held-out before/after": f"{r['gap_heldout_before']:.4f} / "
-                                                      f"{r['gap_heldout_after']:.4f}",
-                         "ΔBIC (fit)": f"{r['score']:.1f}", "decision": r["decision"]}
-                        for r in d.candidates]),
+              candidate_table(d.candidates, 4, "ΔBIC (fit)"),
               "Gap: rms residual / peak force, averaged over the curves. A candidate is named "
               f"only if its BIC on the fit data drops by more than {select.MIN_BIC_DROP:g}, "
               f"its held-out gap is at most {select.MAX_HELDOUT_RATIO:g} of the law alone's, "

@@ -59,7 +59,7 @@ def test_burger_tangential_uses_eqs_19_20_and_core_friction():
 
 
 def test_every_effect_module_is_registered_and_chained():
-    modules = {m.name for m in pkgutil.iter_modules(effects.__path__)} - {"chain"}
+    modules = {m.name for m in pkgutil.iter_modules(effects.__path__)} - {"chain", "common"}
     assert modules == set(chain.effect_names())
     # every registered effect sits in a slot the compiled chain calls
     slots = (chain._S0, chain._S1, chain._S2, chain._S3, chain._S4, chain._S5)

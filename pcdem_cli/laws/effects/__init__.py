@@ -12,7 +12,8 @@ Recipe for a new effect ``<name>``:
    (ω_i − ω_j; ω_i at a wall), rad/s; (mx, my, mz) is the effects' torque on i so far (N·m), a
    couple: the engine applies −M to j. An effect without a torque returns mx, my, mz as given.
 2. ``chain.py``: append the module to ``EFFECTS`` (the registry line; the chain's fixed slots
-   pick it up, and a contract test fails if a module in this folder is not registered).
+   pick it up, and a contract test fails if a module in this folder is not registered;
+   ``common.py`` holds what several effects share and is not one).
 3. A config switches it on with ``contact.effects: {<name>: {...its Params...}}``.
 
 Why a fixed chain with a packed on/off flag rather than a factory of composed closures: Numba's

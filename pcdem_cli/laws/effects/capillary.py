@@ -13,6 +13,7 @@ from numba import njit
 from pydantic import Field
 
 from pcdem_cli.config.types import Positive, StrictModel
+from pcdem_cli.laws.effects.common import effective_radius, no_reach
 
 NAME = "capillary"
 HISTORY: tuple[str, ...] = ()
@@ -31,16 +32,13 @@ def pack(p: Params) -> list[float]:
     return [p.surface_tension_N_per_m]
 
 
-@njit(cache=True)
-def reach(t_i, t_j, params):
-    return 0.0
+reach = no_reach  # acts only while the layers overlap
 
 
 @njit(cache=True)
 def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
           wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
     if u > 0.0:
-        a, b = r_i + t_i, r_j + t_j
-        r_star = a if wall else a * b / (a + b)
+        r_star = effective_radius(r_i, t_i, r_j, t_j, wall)
         fn -= 4.0 * math.pi * r_star * params[0]
     return fn, ftx, fty, ftz, mx, my, mz

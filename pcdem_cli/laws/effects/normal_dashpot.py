@@ -8,6 +8,7 @@ from numba import njit
 from pydantic import Field
 
 from pcdem_cli.config.types import Positive, StrictModel
+from pcdem_cli.laws.effects.common import no_reach
 
 NAME = "normal_dashpot"
 HISTORY: tuple[str, ...] = ()
@@ -25,9 +26,7 @@ def pack(p: Params) -> list[float]:
     return [p.coefficient_N_s_per_m]
 
 
-@njit(cache=True)
-def reach(t_i, t_j, params):
-    return 0.0
+reach = no_reach  # acts only while the layers overlap
 
 
 @njit(cache=True)

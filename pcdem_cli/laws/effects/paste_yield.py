@@ -14,6 +14,7 @@ from numba import njit
 from pydantic import Field
 
 from pcdem_cli.config.types import Positive, StrictModel
+from pcdem_cli.laws.effects.common import no_reach
 from pcdem_cli.laws.geometry import paste_overlap_volume
 
 NAME = "paste_yield"
@@ -35,9 +36,7 @@ def pack(p: Params) -> list[float]:
     return [p.yield_base_N_per_m3, p.regularisation_speed_m_per_s]
 
 
-@njit(cache=True)
-def reach(t_i, t_j, params):
-    return 0.0
+reach = no_reach  # acts only while the layers overlap
 
 
 @njit(cache=True)

@@ -31,6 +31,7 @@ from numba import njit
 from pydantic import Field
 
 from pcdem_cli.config.types import NonNegative, Positive, StrictModel
+from pcdem_cli.laws.effects.common import effective_radius, no_reach
 from pcdem_cli.laws.tangential import cap_magnitude, rotate_into_plane
 
 NAME = "rolling_resistance"
@@ -63,17 +64,13 @@ def pack(p: Params) -> list[float]:
     return [p.coefficient, p.tangential_stiffness_N_per_m, p.stiffness_factor]
 
 
-@njit(cache=True)
-def reach(t_i, t_j, params):
-    return 0.0
+reach = no_reach  # acts only while the layers overlap
 
 
 @njit(cache=True)
 def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
           wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
-    a = r_i + t_i
-    b = r_j + t_j
-    r_star = a if wall else a * b / (a + b)
+    r_star = effective_radius(r_i, t_i, r_j, t_j, wall)
     k_r = params[_FACTOR] * params[_K_T] * r_star * r_star
     twist = wx * nx + wy * ny + wz * nz
     rx, ry, rz = wx - twist * nx, wy - twist * ny, wz - twist * nz

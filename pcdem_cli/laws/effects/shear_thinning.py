@@ -12,6 +12,7 @@ from numba import njit
 from pydantic import Field
 
 from pcdem_cli.config.types import Positive, StrictModel
+from pcdem_cli.laws.effects.common import no_reach
 from pcdem_cli.laws.geometry import paste_overlap_volume
 
 NAME = "shear_thinning"
@@ -34,9 +35,7 @@ def pack(p: Params) -> list[float]:
     return [p.coefficient_N_per_m3, p.exponent]
 
 
-@njit(cache=True)
-def reach(t_i, t_j, params):
-    return 0.0
+reach = no_reach  # acts only while the layers overlap
 
 
 @njit(cache=True)
