@@ -18,7 +18,9 @@ One fused loop over particles (parallel, each iteration writes only its own part
    x(t+dt) = x(t) + dt v(t+dt/2), likewise for the angular velocity with the isotropic moment
    of inertia of a sphere (no orientation is tracked: spheres are isotropic).
 
-It also returns, per particle, the squared displacement since the last neighbour rebuild.
+It returns the largest squared displacement since the last neighbour rebuild (a max
+reduction over the threads: exact, so independent of the thread count), which tells the time
+loop when to rebuild without a serial pass over the particles.
 """
 
 import numpy as np
@@ -43,8 +45,9 @@ def _damped(f, velocity, damping):
 def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gravity, inertia,
                       flags, row_start, partner_start, partner_pairs, force, moment, arm,
                       wall_kinds, walls, wall_near, wall_history, wall_force, law, params,
-                      gravity, damping, dt, displacement2):
+                      gravity, damping, dt):
     couple = moment.shape[1] > 3
+    largest = 0.0
     for i in prange(x.shape[0]):
         fx = mass_gravity[i] * gravity[0]
         fy = mass_gravity[i] * gravity[1]
@@ -116,7 +119,6 @@ def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gr
                 wall_force[i, k, 1] = cy
                 wall_force[i, k, 2] = cz
         if flags[i] & FLAG_FIXED:
-            displacement2[i] = 0.0
             continue
         if damping > 0.0:
             fx = _damped(fx, v[i, 0], damping)
@@ -139,4 +141,5 @@ def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gr
         ex = x[i, 0] - x_ref[i, 0]
         ey = x[i, 1] - x_ref[i, 1]
         ez = x[i, 2] - x_ref[i, 2]
-        displacement2[i] = ex * ex + ey * ey + ez * ez
+        largest = max(largest, ex * ex + ey * ey + ez * ez)
+    return largest

@@ -16,6 +16,7 @@ from .history import carry_over
 from .numerics import EngineHealthError, HealthLimits, check_health
 from .state import Particles
 from .stepper import run_steps
+from .threads import threading_layer
 from .walls import ORIGIN, near_walls, wall_arrays
 
 #: default health-check interval, steps
@@ -101,7 +102,6 @@ class Simulation:
         self.wall_near = near_walls(self.wall_kinds, self.walls, p.position, p.outer_radius,
                                     reach_skin)
         self.position_at_rebuild = p.position.copy()
-        self.displacement2 = np.zeros(p.n)
         self.rebuilds += 1
 
     def run(self, n_steps: int) -> None:
@@ -138,7 +138,7 @@ class Simulation:
             self.row_start, self.partner_start, self.partner_pairs, self.history, self.force,
             self.moment, self.arm, self.wall_kinds, self.walls, self.wall_near,
             self.wall_history, self.wall_force, self.reaction, self.law, self.params,
-            self.gravity, self.damping, self.displacement2)
+            self.gravity, self.damping)
         self.step_count += done
         return done, stale
 
@@ -206,7 +206,8 @@ class Simulation:
                 "local_damping": self.damping,
                 "inertia_scaling_min": float(scaling.min()),
                 "inertia_scaling_max": float(scaling.max()),
-                "threads": numba.get_num_threads(), "steps": self.step_count,
+                "threads": numba.get_num_threads(),
+                "threading_layer": threading_layer(), "steps": self.step_count,
                 "rebuilds": self.rebuilds, "contacts_lost_at_rebuild": self.contacts_lost}
 
     def kinetic_energy(self) -> float:

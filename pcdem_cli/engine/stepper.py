@@ -1,7 +1,8 @@
 """The compiled time loop: steps until done or until the neighbour list must be rebuilt.
 
 Per step: pair forces (parallel over pairs), the fused per-particle pass (parallel over
-particles), the reaction of recorded walls, then the prescribed wall motion. The loop
+particles, which also returns the largest displacement since the rebuild), the reaction of
+recorded walls, then the prescribed wall motion. The loop
 returns after the first step at which some particle has moved more than skin/2 since the
 last rebuild, so the Python driver rebuilds and calls again; rebuilds are rare, so the Python
 overhead is paid once per rebuild, not once per step.
@@ -36,22 +37,19 @@ def _wall_reactions(walls, wall_force, reaction):
 def run_steps(n_steps, dt, half_skin2, x, v, w, x_ref, core_radius, layer, mass_inertial,
               mass_gravity, inertia, flags, owner, partner, row_start, partner_start,
               partner_pairs, history, force, moment, arm, wall_kinds, walls, wall_near,
-              wall_history, wall_force, reaction, law, params, gravity, damping, displacement2):
+              wall_history, wall_force, reaction, law, params, gravity, damping):
     """Advance up to n_steps; returns (steps done, whether the pair list must be rebuilt)."""
     for step in range(n_steps):
         pair_forces(owner, partner, x, v, w, core_radius, layer, mass_inertial, law, params,
                     history, dt, force, moment, arm)
-        advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gravity,
-                          inertia, flags, row_start, partner_start, partner_pairs, force, moment,
-                          arm, wall_kinds, walls, wall_near, wall_history, wall_force, law,
-                          params, gravity, damping, dt, displacement2)
+        largest = advance_particles(
+            x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gravity, inertia, flags,
+            row_start, partner_start, partner_pairs, force, moment, arm, wall_kinds, walls,
+            wall_near, wall_history, wall_force, law, params, gravity, damping, dt)
         _wall_reactions(walls, wall_force, reaction)
         for k in range(walls.shape[0]):
             for d in range(3):
                 walls[k, ORIGIN + d] += dt * walls[k, VELOCITY + d]
-        largest = 0.0
-        for i in range(displacement2.shape[0]):
-            largest = max(largest, displacement2[i])
         if largest > half_skin2:
             return step + 1, True
     return n_steps, False

@@ -16,6 +16,7 @@ import numpy as np
 from pcdem_cli.config.contact import ContactConfig, HookeParams
 from pcdem_cli.engine import contact, state, walls
 from pcdem_cli.engine.simulation import Simulation
+from pcdem_cli.engine.threads import threading_layer
 
 DIAMETER = 0.008  # m, particle diameter d
 DENSITY = 2640.0  # kg/m^3
@@ -128,6 +129,7 @@ def run(big: bool = False, threads: int | None = None, law: str = "hooke", param
     return {
         "n": variant.n,
         "threads": numba.get_num_threads(),
+        "threading_layer": threading_layer(),
         "law": law,
         "particle_steps_per_s": variant.n * steps_b / wall_b,
         "packing_fraction_slab": packing_fraction(sim, variant.cylinder_diameter),

@@ -1,0 +1,35 @@
+"""Which threading layer runs the engine's parallel kernels: OpenMP first.
+
+A time step launches two parallel loops (pair forces, then the per-particle pass), each of a
+few hundred microseconds, so the cost of waking the thread pool is paid twice per step.
+Numba's default order tries TBB first; on the 2-core development machine (a virtual machine)
+a parallel loop of 45 us of work took longer on two TBB threads than on one, and one of 450 us
+ran 1.3x faster, against 1.8x and 1.85x with OpenMP, whose threads wait spinning for a moment
+before they sleep (docs/engine.md, "Threads"). So pcdem asks for OpenMP first, then TBB, then
+Numba's own workqueue, unless the user has chosen (``NUMBA_THREADING_LAYER`` or
+``NUMBA_THREADING_LAYER_PRIORITY``). The choice must be made before the first parallel loop
+runs; it is also written into the environment so that worker processes make the same one.
+"""
+
+import os
+
+import numba
+
+PRIORITY = ("omp", "tbb", "workqueue")
+_USER_CHOICES = ("NUMBA_THREADING_LAYER", "NUMBA_THREADING_LAYER_PRIORITY")
+
+
+def prefer_openmp() -> None:
+    """Put OpenMP first in Numba's threading-layer order, unless the user chose one."""
+    if any(name in os.environ for name in _USER_CHOICES):
+        return
+    os.environ["NUMBA_THREADING_LAYER_PRIORITY"] = " ".join(PRIORITY)
+    numba.config.THREADING_LAYER_PRIORITY = list(PRIORITY)
+
+
+def threading_layer() -> str:
+    """The layer in use, or "not started" before the first parallel loop has run."""
+    try:
+        return numba.threading_layer()
+    except ValueError:
+        return "not started"
