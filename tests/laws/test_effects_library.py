@@ -32,14 +32,44 @@ def added(effect, params, u=U, u_dot=1e-3, wall=False):
     return fn
 
 
-def test_paste_yield_is_the_yield_base_times_the_overlapped_volume_at_any_speed():
-    v_u = paste_overlap_volume(U, R, T, R, T, False)
-    for speed in (1e-4, 1e-3, 1e-2):
-        assert added(paste_yield, [2e5, 1e-6], u_dot=speed) == pytest.approx(2e5 * v_u, rel=1e-9)
-        assert added(paste_yield, [2e5, 1e-6], u_dot=-speed) == pytest.approx(-2e5 * v_u,
-                                                                             rel=1e-9)
-    assert added(paste_yield, [2e5, 1e-6], u_dot=0.0) == 0.0
-    assert added(paste_yield, [2e5, 1e-6], u=-1e-4) == 0.0  # layers apart: no bridge
+def _yield_path(speeds, dt=1e-4, params=(2e5, 1e-5), u=U):
+    """paste_yield forces along a path of prescribed approach speeds (one per step)."""
+    hist = np.zeros(1)
+    row = np.array(params)
+    out = []
+    for u_dot in speeds:
+        fn, *_ = paste_yield.apply(u, u_dot, dt, R, T, R, T, False, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                                   1.0, *NO_SPIN, 0.0, 0.0, 0.0, 0.0, *NO_SPIN, row, hist)
+        out.append(fn)
+    return np.array(out), hist
+
+
+def test_paste_yield_builds_over_delta_then_holds_the_yield_force_at_any_speed():
+    limit = 2e5 * paste_overlap_volume(U, R, T, R, T, False)
+    for speed in (1e-3, 1e-2, 1e-1):  # travel per step 1e-7 .. 1e-5 m
+        steps = int(round(3e-5 / (speed * 1e-4)))  # 3 δ of approach
+        f, _ = _yield_path([speed] * steps)
+        # elastic: k_y·Δu with k_y = Y·V_u/δ, until the yield force
+        assert f[0] == pytest.approx(min(limit * speed * 1e-4 / 1e-5, limit), rel=1e-12)
+        assert f[-1] == pytest.approx(limit, rel=1e-12)  # rate independent
+        assert f.max() <= limit * (1 + 1e-12)
+        g, _ = _yield_path([-speed] * steps)  # separating: it holds the spheres together
+        assert g[-1] == pytest.approx(-limit, rel=1e-12)
+
+
+def test_paste_yield_reverses_over_two_delta_and_resets_when_apart():
+    limit = 2e5 * paste_overlap_volume(U, R, T, R, T, False)
+    speed, dt = 1e-3, 1e-4  # 0.1 µm per step, δ = 10 µm
+    f, hist = _yield_path([speed] * 200 + [-speed] * 300)
+    assert f[199] == pytest.approx(limit)
+    # after the reversal the force falls linearly by 2·limit over 2δ = 200 steps
+    assert f[199 + 100] == pytest.approx(0.0, abs=1e-9 * limit)
+    assert f[199 + 200] == pytest.approx(-limit, rel=1e-9)
+    assert np.all(np.diff(f[200:400]) < 0)
+    out = paste_yield.apply(-1e-4, speed, dt, R, T, R, T, False, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+                            1.0, *NO_SPIN, 0.0, 0.0, 0.0, 0.0, *NO_SPIN, np.array([2e5, 1e-5]),
+                            hist)
+    assert out[0] == 0.0 and hist[0] == 0.0  # layers apart: no bridge, nothing stored
 
 
 def test_shear_thinning_grows_as_the_rate_to_the_power_n():
@@ -79,20 +109,58 @@ def _example(effect) -> dict:
     return {n: 1.0 for n in required}
 
 
+def _slide(params, steps, ds, wall=True, normal=(0.0, 0.0, 1.0)):
+    hist = np.zeros(3)
+    out = None
+    for _ in range(steps):
+        out = wall_adhesion.apply(U, 0.0, 1e-4, R, T, 0.0 if wall else R, 0.0 if wall else T,
+                                  wall, 1.0, *ds, *normal, *NO_SPIN, 0.0, 0.0, 0.0, 0.0,
+                                  *NO_SPIN, np.array(params), hist)
+    return out, hist
+
+
 def test_wall_adhesion_acts_at_walls_only_against_the_sliding():
-    params = np.array([4e5, 1e5, 1e-6])
+    params = [4e5, 1e5, 1e-5]
     v_u = paste_overlap_volume(U, R, T, 0.0, 0.0, True)
-    ds = np.array([3e-7, -4e-7, 0.0])  # 5e-7 m in dt = 1e-4 s: 5 mm/s, far above v_reg
-    out = wall_adhesion.apply(U, 0.0, 1e-4, R, T, 0.0, 0.0, True, 1.0, *ds, 0.0, 0.0, 1.0,
-                              *NO_SPIN, 0.0, 0.0, 0.0, 0.0, *NO_SPIN, params, np.zeros(0))
-    assert out[0] == pytest.approx(-1e5 * v_u, rel=1e-12)  # adhesion pulls onto the wall
-    shear = np.array(out[1:4])
-    assert out[4:] == NO_SPIN  # no torque
-    assert np.linalg.norm(shear) == pytest.approx(4e5 * v_u, rel=1e-9)  # rate independent
-    assert shear @ ds == pytest.approx(-np.linalg.norm(shear) * np.linalg.norm(ds))  # opposes
-    pair = wall_adhesion.apply(U, 0.0, 1e-4, R, T, R, T, False, 1.0, *ds, 0.0, 0.0, 1.0,
-                               *NO_SPIN, 0.0, 0.0, 0.0, 0.0, *NO_SPIN, params, np.zeros(0))
+    for step in (1e-7, 1e-6, 1e-5):  # sliding speed 1 mm/s to 10 cm/s at dt = 1e-4 s
+        ds = np.array([0.6, -0.8, 0.0]) * step
+        first, _ = _slide(params, 1, ds)
+        # elastic at first: k_s·|Δs| with k_s = S·V_u/δ
+        assert np.linalg.norm(first[1:4]) == pytest.approx(min(4e5 * v_u * step / 1e-5,
+                                                               4e5 * v_u), rel=1e-9)
+        out, _ = _slide(params, int(3e-5 / step), ds)  # 3 δ of sliding
+        assert out[0] == pytest.approx(-1e5 * v_u, rel=1e-12)  # adhesion pulls onto the wall
+        shear = np.array(out[1:4])
+        assert out[4:] == NO_SPIN  # no torque
+        assert np.linalg.norm(shear) == pytest.approx(4e5 * v_u, rel=1e-9)  # rate independent
+        assert shear @ ds == pytest.approx(-np.linalg.norm(shear) * np.linalg.norm(ds))
+    pair, _ = _slide(params, 5, np.array([3e-7, -4e-7, 0.0]), wall=False)
     assert pair == (0.0,) * 7
+
+
+def test_every_effect_states_what_it_adds_to_the_stable_step():
+    volume = 2e-9
+    expected = {  # (stiffness N/m, dashpot N·s/m), from each module's formula
+        "normal_dashpot": {"coefficient_N_s_per_m": 3.0},
+        "paste_yield": {"yield_base_N_per_m3": 1e10},
+        "shear_thinning": {"coefficient_N_per_m3": 1e9, "exponent": 0.5},
+        "capillary": {"surface_tension_N_per_m": 0.07},
+        "wall_adhesion": {"shear_base_N_per_m3": 3e9},
+        "rolling_resistance": {"coefficient": 0.1, "tangential_stiffness_N_per_m": 2e3},
+    }
+    values = {"normal_dashpot": (0.0, 3.0), "paste_yield": (1e10 * volume / 1e-5, 0.0),
+              "shear_thinning": (0.0, 0.5 * 1e9 * volume / 1e-3), "capillary": (0.0, 0.0),
+              "wall_adhesion": (3e9 * volume / 1e-5, 0.0),
+              "rolling_resistance": (2.5 * 2e3, 0.0)}
+    assert set(expected) == set(chain.effect_names())
+    total = [0.0, 0.0]
+    for name, fields in expected.items():
+        params = chain.get_effect(name).Params.model_validate(fields)
+        got = chain.get_effect(name).step_limits(params, volume)
+        assert got == pytest.approx(values[name], rel=1e-12), name
+        total = [total[0] + got[0], total[1] + got[1]]
+    enabled = {n: chain.get_effect(n).Params.model_validate(f) for n, f in expected.items()}
+    assert chain.step_limits(enabled, volume) == pytest.approx(tuple(total), rel=1e-12)
 
 
 # Rolling resistance: two equal spheres of outer radius R + T pressed with F_n, i rolling on j.

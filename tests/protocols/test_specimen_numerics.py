@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from pcdem_cli.config import load_config
+from pcdem_cli.laws.geometry import paste_overlap_volume
 from pcdem_cli.mix.population import build_population
 from pcdem_cli.protocols.specimen.convergence import variants
 from pcdem_cli.protocols.specimen.numerics import choose_numerics
@@ -211,3 +212,43 @@ def test_convergence_variants_halve_the_step_and_the_inertia_scaling():
     for variant in v.values():  # only the compaction changes
         assert variant.settling == num.settling
         assert dataclasses.replace(variant, compaction=c) == num
+
+
+def _full_paste_overlap_volume(pop) -> float:
+    c = max(pop.classes, key=lambda k: k.outer_radius_m)
+    r, t = c.core_radius_m, c.paste_thickness_m
+    return max(paste_overlap_volume(2.0 * t, r, t, r, t, False),
+               paste_overlap_volume(t, r, t, 0.0, 0.0, True))
+
+
+def _stiffness_of(limit_s, mass_kg) -> float:
+    """The spring k whose leapfrog bound on a pair of lightest particles is limit_s."""
+    return 0.5 * mass_kg * (2.0 / limit_s) ** 2
+
+
+def test_an_effects_spring_adds_to_the_stiffest_contact_of_every_stage():
+    y, delta = 1e10, 1e-5
+    changes = {"contact": {"effects": {"paste_yield": {"yield_base_N_per_m3": y,
+                                                       "yield_displacement_m": delta}}}}
+    _, pop, with_effect = _numerics(changes=changes)
+    _, _, without = _numerics()
+    m_min = min(c.particle_mass_kg for c in pop.classes)
+    k_effect = y * _full_paste_overlap_volume(pop) / delta
+    for stage in ("settling", "compaction"):
+        a, b = getattr(without, stage), getattr(with_effect, stage)
+        k0 = _stiffness_of(a.spring_limit_s, m_min * a.mass_scaling)
+        k1 = _stiffness_of(b.spring_limit_s, m_min * b.mass_scaling)
+        assert k1 == pytest.approx(k0 + k_effect, rel=1e-9), stage
+        assert b.dt_s < a.dt_s
+
+
+def test_an_effects_dashpot_sets_the_viscous_limit():
+    c = 1.0e3  # N·s/m: at the default step this dashpot made the bed blow up
+    cfg, pop, num = _numerics(changes={"contact": {"effects": {
+        "normal_dashpot": {"coefficient_N_s_per_m": c}}}})
+    m_min = min(k.particle_mass_kg for k in pop.classes)
+    safety = cfg.numerics.time_step.safety_factor
+    for stage in (num.settling, num.compaction):
+        assert stage.viscous_limit_s == pytest.approx(m_min * stage.mass_scaling / c, rel=1e-12)
+        assert stage.dt_s == pytest.approx(
+            safety * min(stage.spring_limit_s, stage.viscous_limit_s), rel=1e-12)

@@ -11,6 +11,10 @@ Recipe for a new effect ``<name>``:
    law's (``pcdem_cli.laws``), plus (wx, wy, wz), the angular velocity of i relative to j
    (ω_i − ω_j; ω_i at a wall), rad/s; (mx, my, mz) is the effects' torque on i so far (N·m), a
    couple: the engine applies −M to j. An effect without a torque returns mx, my, mz as given.
+   It also declares ``step_limits(p, volume_m3) -> (stiffness N/m, dashpot N·s/m)``, what it
+   adds to the stiffest spring and the strongest explicit dashpot of a contact with that paste
+   overlap, so that the automatic time step resolves it (a force that flips with the sign of a
+   speed is written as a stiff spring-slider, not a steep rate function: that keeps it finite).
 2. ``chain.py``: append the module to ``EFFECTS`` (the registry line; the chain's fixed slots
    pick it up, and a contract test fails if a module in this folder is not registered;
    ``common.py`` holds what several effects share and is not one).

@@ -70,6 +70,17 @@ def pack_effects(enabled: dict) -> np.ndarray:
     return np.array(header + blocks, dtype=np.float64)
 
 
+def step_limits(enabled: dict, volume_m3: float) -> tuple[float, float]:
+    """(stiffness N/m, explicit dashpot N·s/m) the effects of ``{name: validated Params}`` add
+    to a contact whose paste overlap is ``volume_m3``, for the engine's stable time step."""
+    stiffness = dashpot = 0.0
+    for name, params in enabled.items():
+        k, c = get_effect(name).step_limits(params, volume_m3)
+        stiffness += k
+        dashpot += c
+    return stiffness, dashpot
+
+
 def reach(t_i: float, t_j: float, row: np.ndarray) -> float:
     """Largest gap at which an enabled effect acts (Python side, for the neighbour cutoff)."""
     out = 0.0

@@ -1,14 +1,23 @@
 """Yield stress of the paste in the normal direction: a Bingham plastic term.
 
-F_n += Y·V_u·tanh(u̇/v_reg). A Bingham paste resists any motion with a stress that does not
-depend on the rate once it flows; over the bridge that is a force proportional to the paste
-volume it involves, written like the paper's tangential yield (a base coefficient × V_u,
-Table 3). It pushes the spheres apart while they approach and holds them together while they
-separate, at every speed alike, so it shows most at slow speeds where the viscous force is
-small. tanh regularises the sign change at rest over v_reg (far below any test speed).
-"""
+A Bingham paste resists any motion with a stress that does not depend on the rate once it
+flows; over the bridge that is a force proportional to the paste volume it involves, Y·V_u,
+written like the paper's tangential yield (a base coefficient × V_u, Table 3). It pushes the
+spheres apart while they approach and holds them together while they separate, at every speed
+alike, so it shows most at slow speeds where the viscous force is small.
 
-import math
+The sign change at rest is carried by an elastic-plastic element (a spring in series with a
+slider, the normal counterpart of the tangential element of §4.3.2): the force f_y, kept in
+the contact's history, follows f_y += k_y·Δu with k_y = Y·V_u/δ and Δu = u̇·Δt, and is capped
+at ±Y·V_u. Once the motion has gone on for more than δ in one direction, the force is the
+full yield force against it; after a reversal it crosses over within 2δ. δ is numerical:
+the default 10 µm is 1 % of the two-sphere test's travel and a small part of a compacted
+bed's paste overlaps (tens of µm), and keeps the spring no stiffer than it must be. A rate
+regularisation F = Y·V_u·tanh(u̇/v_reg) does the same on a prescribed path but is a dashpot
+Y·V_u/v_reg at rest, which an explicit step must resolve (at 1e10 N/m³ on a compacted bed, a
+step near 1e-9 s); the spring needs only sqrt(m/k_y), and ``step_limits`` gives the engine
+that stiffness.
+"""
 
 from numba import njit
 from pydantic import Field
@@ -18,8 +27,8 @@ from pcdem_cli.laws.effects.common import no_reach
 from pcdem_cli.laws.geometry import paste_overlap_volume
 
 NAME = "paste_yield"
-HISTORY: tuple[str, ...] = ()
-PARAMS = ("yield_base", "v_reg")
+HISTORY: tuple[str, ...] = ("force",)
+PARAMS = ("yield_base", "yield_displacement")
 SIGNATURE = {"rate": "independent", "phase": "approach and separation, opposite to the motion",
              "range": "while the paste layers overlap", "mix": "paste yield stress"}
 APPLIES_TO = ("two_sphere", "specimen")
@@ -28,12 +37,17 @@ APPLIES_TO = ("two_sphere", "specimen")
 class Params(StrictModel):
     yield_base_N_per_m3: Positive = Field(description="Y: force per paste volume overlapped "
                                           "(N/m³), the yield stress over the bridge's length")
-    regularisation_speed_m_per_s: Positive = Field(
-        1.0e-6, description="v_reg: below this speed the term fades to zero (m/s)")
+    yield_displacement_m: Positive = Field(
+        1.0e-5, description="δ: normal travel over which the force builds up to Y·V_u (m)")
 
 
 def pack(p: Params) -> list[float]:
-    return [p.yield_base_N_per_m3, p.regularisation_speed_m_per_s]
+    return [p.yield_base_N_per_m3, p.yield_displacement_m]
+
+
+def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+    """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``."""
+    return p.yield_base_N_per_m3 * volume_m3 / p.yield_displacement_m, 0.0
 
 
 reach = no_reach  # acts only while the layers overlap
@@ -42,7 +56,11 @@ reach = no_reach  # acts only while the layers overlap
 @njit(cache=True)
 def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
           wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
-    if u > 0.0:
-        v_u = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
-        fn += params[0] * v_u * math.tanh(u_dot / params[1])
-    return fn, ftx, fty, ftz, mx, my, mz
+    if u <= 0.0:
+        hist[0] = 0.0
+        return fn, ftx, fty, ftz, mx, my, mz
+    limit = params[0] * paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
+    f = hist[0] + limit / params[1] * u_dot * dt
+    f = min(max(f, -limit), limit)
+    hist[0] = f
+    return fn + f, ftx, fty, ftz, mx, my, mz

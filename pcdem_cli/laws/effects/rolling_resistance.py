@@ -64,6 +64,14 @@ def pack(p: Params) -> list[float]:
     return [p.coefficient, p.tangential_stiffness_N_per_m, p.stiffness_factor]
 
 
+def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+    """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``.
+
+    The rolling spring as the translational spring that rings at the same frequency on a
+    sphere against a wall (the module docstring): k_r/I·m = 2.5·β·k_t."""
+    return 2.5 * p.stiffness_factor * p.tangential_stiffness_N_per_m, 0.0
+
+
 reach = no_reach  # acts only while the layers overlap
 
 

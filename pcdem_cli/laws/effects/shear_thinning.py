@@ -35,6 +35,16 @@ def pack(p: Params) -> list[float]:
     return [p.coefficient_N_per_m3, p.exponent]
 
 
+def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+    """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``.
+
+    The force's slope dF/du̇ = n·B·V_u·|u̇|^(n-1)/v_ref^n, taken at the reference speed: for
+    n < 1 it grows without bound towards rest, where the force itself vanishes as |u̇|^n, so
+    the explicit step cannot diverge there (it chatters about rest with a speed of order
+    (Δt·B·V_u/2m)^(1/(1-n)) v_ref^(-n/(1-n))); at the speeds of a test it is a dashpot."""
+    return 0.0, p.exponent * p.coefficient_N_per_m3 * volume_m3 / REFERENCE_SPEED_M_PER_S
+
+
 reach = no_reach  # acts only while the layers overlap
 
 

@@ -3,12 +3,17 @@
 Fresh paste sticks to the steel mould and resists sliding along it with a (rate-independent)
 yield stress, which holds the specimen up against the plate (the classic wall effect of
 confined compaction). At a wall contact with paste overlapped V_u:
-F_n −= A·V_u (adhesion), F_t −= S·V_u·tanh(|v_t|/v_reg)·v_t/|v_t| (shear against the sliding,
-v_t = tangential displacement increment / dt). Written like the paper's tangential yield
-(base coefficient × V_u); particle-particle contacts are untouched.
-"""
+F_n −= A·V_u (adhesion), and a shear force against the sliding capped at S·V_u. Written like
+the paper's tangential yield (base coefficient × V_u); particle-particle contacts are untouched.
 
-import math
+The shear is an elastic-plastic element (spring in series with a slider, as the paper's
+tangential law): the force, kept in the contact's history as a vector, is turned into the
+current tangent plane, takes the increment −k_s·Δs of the sliding displacement with
+k_s = S·V_u/δ, and is capped at S·V_u. After δ of sliding (10 µm by default) it is the full
+yield force against the sliding, whatever the speed. (A rate regularisation tanh(v/v_reg) is a
+dashpot S·V_u/v_reg at rest that the explicit step would have to resolve; the spring needs
+only sqrt(m/k_s), which ``step_limits`` gives the engine.)
+"""
 
 from numba import njit
 from pydantic import Field
@@ -16,10 +21,11 @@ from pydantic import Field
 from pcdem_cli.config.types import NonNegative, Positive, StrictModel
 from pcdem_cli.laws.effects.common import no_reach
 from pcdem_cli.laws.geometry import paste_overlap_volume
+from pcdem_cli.laws.tangential import cap_magnitude, rotate_into_plane
 
 NAME = "wall_adhesion"
-HISTORY: tuple[str, ...] = ()
-PARAMS = ("shear_base", "adhesion_base", "v_reg")
+HISTORY: tuple[str, ...] = ("shear_x", "shear_y", "shear_z")
+PARAMS = ("shear_base", "adhesion_base", "yield_displacement")
 SIGNATURE = {"rate": "independent", "phase": "sliding along the mould wall",
              "range": "wall contacts only", "mix": "paste on the mould surface (oil, w/c)"}
 APPLIES_TO = ("specimen",)
@@ -30,12 +36,17 @@ class Params(StrictModel):
                                              "overlapped (N/m³)")
     adhesion_base_N_per_m3: NonNegative = Field(0.0, description="A: wall adhesion per paste "
                                                 "volume overlapped (N/m³)")
-    regularisation_speed_m_per_s: Positive = Field(
-        1.0e-6, description="v_reg: below this sliding speed the shear fades to zero (m/s)")
+    yield_displacement_m: Positive = Field(
+        1.0e-5, description="δ: sliding over which the shear builds up to S·V_u (m)")
 
 
 def pack(p: Params) -> list[float]:
-    return [p.shear_base_N_per_m3, p.adhesion_base_N_per_m3, p.regularisation_speed_m_per_s]
+    return [p.shear_base_N_per_m3, p.adhesion_base_N_per_m3, p.yield_displacement_m]
+
+
+def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+    """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``."""
+    return p.shear_base_N_per_m3 * volume_m3 / p.yield_displacement_m, 0.0
 
 
 reach = no_reach  # acts only while the layers overlap
@@ -44,13 +55,14 @@ reach = no_reach  # acts only while the layers overlap
 @njit(cache=True)
 def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
           wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
-    if wall and u > 0.0:
-        v_u = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
-        fn -= params[1] * v_u
-        slide = math.sqrt(dsx * dsx + dsy * dsy + dsz * dsz)
-        if slide > 0.0 and dt > 0.0:
-            shear = params[0] * v_u * math.tanh(slide / dt / params[2]) / slide
-            ftx -= shear * dsx
-            fty -= shear * dsy
-            ftz -= shear * dsz
-    return fn, ftx, fty, ftz, mx, my, mz
+    if not wall or u <= 0.0:
+        hist[0] = hist[1] = hist[2] = 0.0
+        return fn, ftx, fty, ftz, mx, my, mz
+    v_u = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
+    k_s = params[0] * v_u / params[2]
+    sx, sy, sz = rotate_into_plane(hist[0], hist[1], hist[2], nx, ny, nz)
+    sx, sy, sz = cap_magnitude(sx - k_s * dsx, sy - k_s * dsy, sz - k_s * dsz, params[0] * v_u)
+    hist[0] = sx
+    hist[1] = sy
+    hist[2] = sz
+    return fn - params[1] * v_u, ftx + sx, fty + sy, ftz + sz, mx, my, mz

@@ -31,8 +31,10 @@ sqrt(f) without saving a step (impact overlaps depend on the energy m·g·h only
 the true masses.
 
 Time step. ``engine.numerics.stable_time_step`` from the stiffest contact (core or paste at full
-paste overlap), the smallest inertial mass and the explicit dashpots of the law, times the
-safety factor; or the fixed step of the config.
+paste overlap, plus the springs of the enabled contact effects), the smallest inertial mass and
+the explicit dashpots of the law and the effects, times the safety factor; or the fixed step of
+the config. Each effect states what it adds at a given paste overlap
+(``laws.effects.chain.step_limits``).
 """
 
 import dataclasses
@@ -41,6 +43,7 @@ from dataclasses import asdict, dataclass
 
 from ...config.mix import MixConfig
 from ...engine.numerics import stable_time_step
+from ...laws.effects.chain import step_limits
 from ...laws.geometry import paste_overlap_volume
 from ...mix.population import Population
 
@@ -105,14 +108,14 @@ def choose_numerics(cfg: MixConfig, pop: Population,
     f = _mass_scaling(n.mass_scaling, rate, d_mean, rho, comp.preload_Pa)
     inertial = rate * d_mean * math.sqrt(rho * f / comp.preload_Pa)
 
-    k_paste, eta = _paste_extremes(cfg, pop)
+    k_paste, eta, k_effects = _paste_extremes(cfg, pop)
     m_min = min(c.particle_mass_kg for c in pop.classes)
-    settling = _stage(n.time_step, max(k_settle, k_paste), m_min, 1.0, eta)
+    settling = _stage(n.time_step, max(k_settle, k_paste) + k_effects, m_min, 1.0, eta)
     # while the cores stiffen, inertia grows with the stiffness above the settling step's
     # reference, so the settling step stays stable (strike_off.stiffen)
     f_strike = min(max(1.0, k_core / max(k_settle, k_paste)), f)
     strike = dataclasses.replace(settling, mass_scaling=f_strike)
-    compaction = _stage(n.time_step, max(k_core, k_paste), m_min, f, eta)
+    compaction = _stage(n.time_step, max(k_core, k_paste) + k_effects, m_min, f, eta)
     return RunNumerics(k_core, k_settle, k_paper, k_core / k_paper, f_max, inertial, settling,
                        strike, compaction)
 
@@ -170,18 +173,21 @@ def _stage(step_cfg, stiffness, mass_min, scaling, eta) -> StageNumerics:
     return StageNumerics(float(dt), scaling, bound.spring_limit_s, bound.viscous_limit_s)
 
 
-def _paste_extremes(cfg: MixConfig, pop: Population) -> tuple[float, float]:
-    """(stiffest paste spring, strongest explicit dashpot) at full paste overlap of the
-    largest particles, particle-particle or particle-wall (the wall takes one cap)."""
+def _paste_extremes(cfg: MixConfig, pop: Population) -> tuple[float, float, float]:
+    """(stiffest paste spring of the law, strongest explicit dashpot of law and effects, the
+    effects' springs) at full paste overlap of the largest particles, particle-particle or
+    particle-wall (the wall takes one cap). The effects act in parallel with the law, on a
+    core contact too, so their springs add to the core's."""
     c = max(pop.classes, key=lambda k: k.outer_radius_m)
     r, t = c.core_radius_m, c.paste_thickness_m
     volume = max(paste_overlap_volume(2.0 * t, r, t, r, t, False),
                  paste_overlap_volume(t, r, t, 0.0, 0.0, True))
+    k_effects, c_effects = step_limits(cfg.contact.effects, volume)
     law = cfg.contact.law
     if law == "hooke":
-        return cfg.contact.hooke.stiffness_N_per_m, 0.0
+        return cfg.contact.hooke.stiffness_N_per_m, c_effects, k_effects
     # the trapezoidal Burgers step is implicit: its tangent stiffness is below k_mn and it
     # adds no explicit dashpot (laws/burgers_step.py); the Kelvin-Voigt dashpot is explicit
     eta = (volume * cfg.contact.scaling_K * cfg.contact.kelvin_voigt.viscosity_base_N_s_per_m4
            if law == "kelvin_voigt" else 0.0)
-    return volume * _paste_stiffness_base(cfg), eta
+    return volume * _paste_stiffness_base(cfg), eta + c_effects, k_effects
