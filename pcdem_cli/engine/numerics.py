@@ -32,6 +32,7 @@ import numpy as np
 
 #: config fields named in messages (see pcdem_cli.config.numerics)
 SAFETY_FIELD = "numerics.time_step.safety_factor"
+FIXED_STEP_FIELD = "numerics.time_step.fixed_s"
 MASS_SCALING_FIELD = "numerics.mass_scaling.factor"
 CORE_STIFFNESS_FIELD = "numerics.core_stiffness"
 
@@ -59,12 +60,13 @@ def stable_time_step(stiffness_max, mass_inertial_min, safety_factor, damping_ma
 class HealthLimits:
     max_overlap_fraction: float = 0.25  # of the outer radius, particle-particle or wall
     max_speed_m_per_s: float = np.inf  # a particle faster than this means energy is created
+    step_field: str = SAFETY_FIELD  # the config field that sets the step (fixed: fixed_s)
 
 
 def check_health(x, v, max_overlap_fraction, limits: HealthLimits, step: int, dt: float):
     """Messages (empty when healthy) naming the likely cause and the field to change."""
     advice = (f"the time step {dt:.3g} s is too large for the stiffest contact or dashpot: "
-              f"lower {SAFETY_FIELD}, or raise {MASS_SCALING_FIELD}")
+              f"lower {limits.step_field}, or raise {MASS_SCALING_FIELD}")
     if not (np.isfinite(x).all() and np.isfinite(v).all()):
         return [f"non-finite positions or velocities at step {step}: {advice}"]
     problems = []

@@ -7,6 +7,7 @@ import pytest
 from pcdem_cli.engine import walls
 from pcdem_cli.engine.history import carry_over
 from pcdem_cli.engine.numerics import (
+    FIXED_STEP_FIELD,
     SAFETY_FIELD,
     EngineHealthError,
     HealthLimits,
@@ -95,14 +96,16 @@ def test_carry_over_matches_pairs_by_key():
     assert lost == 0
 
 
-def test_blow_up_stops_with_a_message_naming_the_field():
+@pytest.mark.parametrize("field", [SAFETY_FIELD, FIXED_STEP_FIELD])
+def test_blow_up_stops_with_a_message_naming_the_field(field):
     pos, box = _pile(4, 3)
     dt = 5 * contact_time(MASS / 2, 0.5)  # far beyond the stable step
     sim = simulation(pos, walls=box, params=hooke_params(0.5, 0.5), dt=dt, gravity=G,
-                     limits=HealthLimits(max_speed_m_per_s=10.0), check_every=50)
+                     limits=HealthLimits(max_speed_m_per_s=10.0, step_field=field),
+                     check_every=50)
     with pytest.raises(EngineHealthError) as err:
         sim.run(2000)
-    assert SAFETY_FIELD in str(err.value)
+    assert field in str(err.value)
 
 
 def test_stable_time_step_bounds():

@@ -15,6 +15,7 @@ from pcdem_cli.laws.geometry import paste_overlap_volume
 from pcdem_cli.mix.population import build_population
 from pcdem_cli.protocols.specimen.convergence import variants
 from pcdem_cli.protocols.specimen.numerics import choose_numerics
+from pcdem_cli.protocols.specimen.scene import step_field
 from tests.conftest import CONFIGS
 from tests.protocols.conftest import with_changes
 
@@ -252,3 +253,11 @@ def test_an_effects_dashpot_sets_the_viscous_limit():
         assert stage.viscous_limit_s == pytest.approx(m_min * stage.mass_scaling / c, rel=1e-12)
         assert stage.dt_s == pytest.approx(
             safety * min(stage.spring_limit_s, stage.viscous_limit_s), rel=1e-12)
+
+
+def test_a_blow_up_names_the_field_that_sets_the_step():
+    fixed = {"numerics": {"time_step": {"policy": "fixed", "fixed_s": 2.5e-6}}}
+    cfg, _, _ = _numerics(changes=fixed)
+    assert step_field(cfg) == "numerics.time_step.fixed_s"
+    cfg, _, _ = _numerics()
+    assert step_field(cfg) == "numerics.time_step.safety_factor"

@@ -14,7 +14,7 @@ from ...config.contact import CoreParams
 from ...config.mix import MixConfig
 from ...engine import walls
 from ...engine.contact import packed_params
-from ...engine.numerics import HealthLimits
+from ...engine.numerics import FIXED_STEP_FIELD, SAFETY_FIELD, HealthLimits
 from ...engine.simulation import Simulation
 from ...engine.state import Particles, spheres
 from ...mix.population import Population
@@ -97,4 +97,11 @@ def build_simulation(cfg: MixConfig, scene: Scene, core_stiffness: float, dt: fl
                       params=law_params(cfg, core_stiffness), dt=dt,
                       skin=skin(p, SETTLING_SKIN_FRACTION),
                       limits=HealthLimits(max_overlap_fraction=0.5,
-                                          max_speed_m_per_s=MAX_SPEED_M_PER_S))
+                                          max_speed_m_per_s=MAX_SPEED_M_PER_S,
+                                          step_field=step_field(cfg)))
+
+
+def step_field(cfg: MixConfig) -> str:
+    """The config field a blow-up message tells the user to change to get a smaller step."""
+    fixed = cfg.numerics.time_step.policy == "fixed"
+    return FIXED_STEP_FIELD if fixed else SAFETY_FIELD
