@@ -1,11 +1,16 @@
 """The specimen-level diagnosis at reduced size (the small G0.22 specimen of the protocol
-tests, a few dozen spheres, about a second each), its files and the command's user errors.
+tests, a few dozen spheres in a 60 mm mould, a few seconds each), its files and the command's
+user errors.
 
-A specimen of a few dozen spheres scatters by a factor of about 1.5 in stress from seed to
-seed, so a paste yield stress that triples the stress of some specimens is within the noise
-of three against three: the diagnosis must say so and name nothing rather than fit the
-scatter. The full-size case, where a hidden effect is named, is a documented benchmark
-(docs/diagnose.md)."""
+Hidden case: the paste's shear on the mould wall (``wall_adhesion``, S = 1e11 N/m³) in eight
+"measured" specimens. In a mould three spheres across nearly every sphere touches the wall, so
+the shear holds the bed up and the stress rises tenfold; the diagnosis, not told which effect
+is hidden, must name it among the candidates and shrink the held-out gap by more than half.
+
+Within-the-noise case (slow): a paste yield stress that triples the stress of some specimens
+scatters by a factor of about 1.5 from seed to seed at this size, so with three specimens
+against three the diagnosis must say so and name nothing rather than fit the scatter. The
+full-size case is a documented benchmark (docs/diagnose.md)."""
 
 import json
 import subprocess
@@ -22,8 +27,9 @@ from pcdem_cli.synth.compaction_model import CompactionRecipe, make_compaction_d
 from tests.conftest import CONFIGS
 from tests.protocols.conftest import SMALL, small_config
 
-HIDDEN = {"paste_yield": {"yield_base_N_per_m3": 1.0e10}}
-CANDIDATES = ["capillary"]
+HIDDEN = {"wall_adhesion": {"shear_base_N_per_m3": 1.0e11}}
+CANDIDATES = ["wall_adhesion", "capillary"]
+WEAK = {"paste_yield": {"yield_base_N_per_m3": 1.0e10}}
 
 
 @pytest.fixture(scope="module")
@@ -31,15 +37,17 @@ def small_cfg():
     return small_config()
 
 
-@pytest.fixture(scope="module")
-def measured(small_cfg, tmp_path_factory):
-    """Six "measured" specimens with the yield stress on, written and read back as CSV."""
-    folder = tmp_path_factory.mktemp("measured")
-    recipe = CompactionRecipe(HIDDEN, specimens=6, noise_fraction=0.02)
-    for seed, curve in zip(recipe.seeds, make_compaction_data(small_cfg, recipe, 2),
-                           strict=True):
+def _measured(cfg, folder, hidden, specimens):
+    """"Measured" specimens with ``hidden`` on, written and read back as CSV."""
+    recipe = CompactionRecipe(hidden, specimens=specimens, noise_fraction=0.02)
+    for seed, curve in zip(recipe.seeds, make_compaction_data(cfg, recipe, 2), strict=True):
         write_processed(curve, folder / f"specimen_{seed}.csv")
     return folder, read_measured(folder)
+
+
+@pytest.fixture(scope="module")
+def measured(small_cfg, tmp_path_factory):
+    return _measured(small_cfg, tmp_path_factory.mktemp("measured"), HIDDEN, 8)
 
 
 @pytest.fixture(scope="module")
@@ -48,19 +56,22 @@ def diagnosis(small_cfg, measured):
                                trials=3, workers=2)
 
 
-def test_within_the_specimen_scatter_nothing_is_named(diagnosis):
+def test_the_hidden_wall_shear_is_named_and_the_held_out_gap_shrinks(diagnosis):
     d = diagnosis
-    assert [m.name for m in d.measured_fit] == ["specimen_1001", "specimen_1003",
-                                                "specimen_1005"]
+    assert [m.name for m in d.measured_fit] == [f"specimen_{s}" for s in (1001, 1003, 1005,
+                                                                         1007)]
     assert d.seeds_fit == [1, 2] and d.seeds_heldout == [3, 4]
-    assert d.noise > 0.2  # a few dozen spheres: tens of per cent from seed to seed
-    assert d.gap_before < 1.5 * d.noise
-    assert d.named_effect is None and d.gap_after == d.gap_before
-    (row,) = d.candidates
-    assert row["effect"] == "capillary" and "within the noise" in row["decision"]
-    # 2 × 2 seeds for the model as configured, then 3 trials + at most 2 refinements + the
-    # held-out half for the one candidate
-    assert 2 * 2 + (3 + 1 + 1) * 2 <= d.simulated_specimens <= 2 * 2 + (3 + 2 + 1) * 2
+    assert d.named_effect == "wall_adhesion", d.candidates
+    assert d.gap_after <= 0.5 * d.gap_before
+    assert d.gap_before > 1.5 * d.noise
+    rows = {row["effect"]: row for row in d.candidates}
+    assert rows["wall_adhesion"]["decision"] == "named"
+    assert rows["capillary"]["decision"].startswith("rejected")
+    fitted = rows["wall_adhesion"]["params"]["shear_base_N_per_m3"]
+    assert 1e10 < fitted < 1e12  # the hidden 1e11, within the trial grid's resolution
+    # 2 × 2 seeds for the model as configured, then per candidate 3 trials + at most 2
+    # refinements + the held-out half
+    assert 2 * 2 + 2 * (3 + 1 + 1) * 2 <= d.simulated_specimens <= 2 * 2 + 2 * (3 + 2 + 1) * 2
 
 
 def test_the_files_of_the_diagnosis(diagnosis, tmp_path):
@@ -68,14 +79,28 @@ def test_the_files_of_the_diagnosis(diagnosis, tmp_path):
     for name in written:
         assert (tmp_path / name).stat().st_size > 0
     summary = json.loads((tmp_path / "diagnosis.json").read_text())
-    assert summary["named_effect"] is None
+    assert summary["named_effect"] == "wall_adhesion"
     assert {"disagreements", "candidates", "gap_before", "gap_after"} <= set(summary)
     assert set(summary["candidates"][0]) >= {"effect", "params", "gap_fit_before",
                                              "gap_fit_after", "gap_heldout_before",
                                              "gap_heldout_after", "score"}
+    assert summary["disagreements"], "the missing wall shear shows as systematic regions"
     config = yaml.safe_load((tmp_path / "diagnosed_config.yaml").read_text())
-    assert config == {"extends": str(Path("small.yaml").resolve())}  # nothing switched on
-    assert "fits within the noise: no effect is needed" in (tmp_path / "report.md").read_text()
+    assert config["extends"] == str(Path("small.yaml").resolve())
+    assert set(config["contact"]["effects"]) == {"wall_adhesion"}
+    assert "wall_adhesion" in (tmp_path / "report.md").read_text()
+
+
+@pytest.mark.slow
+def test_within_the_specimen_scatter_nothing_is_named(small_cfg, tmp_path):
+    _, specimens = _measured(small_cfg, tmp_path, WEAK, 6)
+    d = diagnose_compaction(small_cfg, specimens, seeds=2, candidates=["capillary"], trials=3,
+                            workers=2)
+    assert d.noise > 0.2  # a few dozen spheres: tens of per cent from seed to seed
+    assert d.gap_before < 1.5 * d.noise
+    assert d.named_effect is None and d.gap_after == d.gap_before
+    (row,) = d.candidates
+    assert row["effect"] == "capillary" and "within the noise" in row["decision"]
 
 
 def _pcdem(*args, cwd):
