@@ -25,8 +25,9 @@ import json
 import math
 import os
 import statistics
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
+
+from pcdem_cli.worker_pool import worker_pool
 
 STRAINS = ("0.05", "0.10", "0.15")
 STRESSES_MPA = ("0.1", "0.5")  # the rise read as the strain where it reaches these stresses
@@ -123,7 +124,7 @@ def main() -> None:
     args.out.mkdir(parents=True, exist_ok=True)
     todo = [s for s in args.seeds
             if not (args.reuse and (args.out / f"seed_{s}.json").is_file())]
-    with ProcessPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+    with worker_pool(max(1, args.jobs)) as pool:
         futures = {s: pool.submit(run_seed, str(args.config.resolve()), s, not args.no_control,
                                   args.quarter) for s in todo}
         for s, fut in futures.items():

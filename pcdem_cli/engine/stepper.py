@@ -2,10 +2,10 @@
 
 Per step: pair forces (parallel over pairs), the fused per-particle pass (parallel over
 particles, which also returns the largest displacement since the rebuild), the reaction of
-recorded walls, then the prescribed wall motion. The loop
-returns after the first step at which some particle has moved more than skin/2 since the
-last rebuild, so the Python driver rebuilds and calls again; rebuilds are rare, so the Python
-overhead is paid once per rebuild, not once per step.
+recorded walls, then the prescribed wall motion. The loop returns after the first step at
+which some particle has moved more than skin/2 since the last rebuild, so the Python driver
+rebuilds and calls again; rebuilds are rare, so the Python overhead is paid once per
+rebuild, not once per step.
 """
 
 from numba import njit

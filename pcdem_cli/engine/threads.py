@@ -4,7 +4,7 @@ A time step launches two parallel loops (pair forces, then the per-particle pass
 few hundred microseconds, so the cost of waking the thread pool is paid twice per step.
 Numba's default order tries TBB first; on the 2-core development machine (a virtual machine)
 a parallel loop of 45 us of work took longer on two TBB threads than on one, and one of 450 us
-ran 1.3x faster, against 1.8x and 1.85x with OpenMP, whose threads wait spinning for a moment
+ran 1.29x faster, against 1.84x and 1.85x with OpenMP, whose threads wait spinning for a moment
 before they sleep (docs/engine.md, "Threads"). So pcdem asks for OpenMP first, then TBB, then
 Numba's own workqueue, unless the user has chosen (``NUMBA_THREADING_LAYER`` or
 ``NUMBA_THREADING_LAYER_PRIORITY``). The choice must be made before the first parallel loop

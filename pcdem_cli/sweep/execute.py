@@ -11,7 +11,7 @@ import json
 import shutil
 import signal
 import traceback
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, wait
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,6 +23,7 @@ from ..engine.numerics import EngineHealthError
 from ..errors import UserError
 from ..protocols.specimen.ensemble import specimen_dir
 from ..protocols.specimen.run import run_specimen
+from ..worker_pool import worker_pool
 
 CONFIG_FILE = "config.yaml"  # the variant's resolved config, `pcdem run` reads it as it is
 ERROR_FILE = "error.json"
@@ -113,7 +114,7 @@ def require_dask():
 def open_pool(workers: int, dask: str | None = None):
     """Local worker processes, or a Dask cluster (``dask``: scheduler address or 'local')."""
     if dask is None:
-        with ProcessPoolExecutor(max_workers=workers, initializer=_ignore_interrupt) as pool:
+        with worker_pool(workers, initializer=_ignore_interrupt) as pool:
             yield Pool(pool, workers, f"{workers} local worker process(es)")
         return
     Client, LocalCluster = require_dask()

@@ -6,13 +6,13 @@ press curve, not its snapshots; this skips every file and runs the seeds in work
 """
 
 import os
-from concurrent.futures import ProcessPoolExecutor
 
 import numba
 
 from ...analysis.press_curve import StressStrain
 from ...config.mix import MixConfig
 from ...engine.numerics import EngineHealthError
+from ...worker_pool import worker_pool
 from . import compaction, deposition, strike_off
 from .convergence import MemoryRecord
 from .run import prepare, press_test, simulated_curve
@@ -49,5 +49,5 @@ def specimen_curves(jobs: list[tuple[MixConfig, int]], workers: int | None = Non
     workers = min(len(jobs), workers or os.cpu_count() or 1)
     if workers <= 1:
         return [_curve_or_failure(cfg, seed) for cfg, seed in jobs]
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    with worker_pool(workers) as pool:
         return list(pool.map(_in_worker, *zip(*jobs, strict=True)))

@@ -9,7 +9,6 @@ file opens every specimen.
 
 import functools
 import os
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import h5py
@@ -17,6 +16,7 @@ import numba
 
 from ...config.mix import MixConfig
 from ...progress import Progress
+from ...worker_pool import worker_pool
 from .run import run_specimen
 
 
@@ -50,7 +50,7 @@ def run_specimens(cfg: MixConfig, seeds: list[int], out_dir: Path, config_path: 
             summaries.append(run_specimen(cfg, seed, specimen_dir(out_dir, seed), config_path,
                                           progress, compare_laws))
     else:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
+        with worker_pool(workers) as pool:
             futures = [pool.submit(_run_in_worker, cfg, s, out_dir, config_path, quiet,
                                    compare_laws) for s in seeds]
             summaries = [f.result() for f in futures]
