@@ -32,7 +32,8 @@ def register(app: typer.Typer) -> None:
         measured: Path | None = typer.Option(None, "--measured", help="folder of measured "
                                              "curves (one CSV per specimen) to draw beside"),
         threads: int | None = typer.Option(None, "--threads", min=1, help="Numba threads of "
-                                           "a single specimen (default: all cores)"),
+                                           "a single specimen (default: all cores; use 1 "
+                                           "when other work shares the cores)"),
         compare_law: list[str] = typer.Option([], "--compare-law", help="also compact each "
                                               "struck-off specimen with this law (e.g. "
                                               "kelvin_voigt), for comparison; repeatable"),

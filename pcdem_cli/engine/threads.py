@@ -3,12 +3,15 @@
 A time step launches two parallel loops (pair forces, then the per-particle pass), each of a
 few hundred microseconds, so the cost of waking the thread pool is paid twice per step.
 Numba's default order tries TBB first; on the 2-core development machine (a virtual machine)
-a parallel loop of 45 us of work took longer on two TBB threads than on one, and one of 450 us
-ran 1.29x faster, against 1.84x and 1.85x with OpenMP, whose threads wait spinning for a moment
-before they sleep (docs/engine.md, "Threads"). So pcdem asks for OpenMP first, then TBB, then
-Numba's own workqueue, unless the user has chosen (``NUMBA_THREADING_LAYER`` or
-``NUMBA_THREADING_LAYER_PRIORITY``). The choice must be made before the first parallel loop
-runs; it is also written into the environment so that worker processes make the same one.
+a parallel loop of 45 us of work ran 0.93x as fast on two TBB threads as on one, and one of
+450 us 1.29x, against 1.71x and 1.83x with OpenMP, whose threads wait spinning for a moment
+before they sleep (docs/engine.md, "Threads"; benchmarks/threading_layers.py). So pcdem asks
+for OpenMP first, then TBB, then Numba's own workqueue, unless the user has chosen
+(``NUMBA_THREADING_LAYER`` or ``NUMBA_THREADING_LAYER_PRIORITY``). The spinning has a price
+when other processes want the cores (the same 45 us loop took 8 ms on two OpenMP threads with
+two other busy processes): there, one thread, or TBB, is the better choice. The choice must
+be made before the first parallel loop runs; it is also written into the environment so that
+worker processes make the same one.
 """
 
 import os
