@@ -42,8 +42,7 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=1)
     args = parser.parse_args()
     numba.set_num_threads(args.threads)
-    sim = pb.build(pb.STANDARD)
-    sim.run(pb.STEPS_A)
+    sim = pb.settled(pb.STANDARD)
     outer = sim.particles.outer_radius.copy()
     sim.particles.core_radius[:] = CORE_FRACTION * outer
     sim.particles.layer_thickness[:] = outer - sim.particles.core_radius

@@ -20,12 +20,6 @@ from pcdem_cli.engine.threads import threading_layer
 from pcdem_cli.protocols import pour_benchmark as pb
 
 
-def _settled(variant):
-    sim = pb.build(variant)
-    sim.run(pb.STEPS_A)
-    return sim
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=6)
@@ -33,7 +27,7 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=1)
     args = parser.parse_args()
     numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
-    small, big = _settled(pb.STANDARD), _settled(pb.BIG)
+    small, big = pb.settled(pb.STANDARD), pb.settled(pb.BIG)
     numba.set_num_threads(args.threads)
     print(f"{args.steps} steps per block, {numba.get_num_threads()} thread(s), "
           f"layer {threading_layer()}")

@@ -30,8 +30,7 @@ def main() -> None:
     parser.add_argument("--threads", type=int, nargs=2, default=[1, 2], metavar=("A", "B"))
     args = parser.parse_args()
     numba.set_num_threads(max(args.threads))
-    sim = pb.build(pb.BIG if args.big else pb.STANDARD)
-    sim.run(pb.STEPS_A)
+    sim = pb.settled(pb.BIG if args.big else pb.STANDARD)
     per_step = {t: [] for t in args.threads}
     print(f"N = {sim.particles.n}, {args.steps} steps per block, layer {threading_layer()}")
     print(f"{'round':>5}" + "".join(f"{f'us/step ({t} thr)':>18}" for t in args.threads)

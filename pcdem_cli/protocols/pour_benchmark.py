@@ -86,6 +86,13 @@ def build(variant: Variant, law: str = "hooke", params=None) -> Simulation:
                       skin=SKIN_FRACTION * DIAMETER, gravity=GRAVITY)
 
 
+def settled(variant: Variant) -> Simulation:
+    """The benchmark system after stage A (fallen and settled), ready for stage B."""
+    sim = build(variant)
+    sim.run(STEPS_A)
+    return sim
+
+
 def sphere_volume_between(zc, r, z_lo, z_hi):
     """Volume of the spheres (centres zc, radii r) between the planes z_lo < z < z_hi."""
     a = np.clip(z_lo - zc, -r, r)

@@ -55,7 +55,9 @@ reach = no_reach  # acts only while the layers overlap
 @njit(cache=True)
 def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
           wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
-    if not wall or u <= 0.0:
+    if not wall:
+        return fn, ftx, fty, ftz, mx, my, mz  # its slots stay at zero on pair contacts
+    if u <= 0.0:
         hist[0] = hist[1] = hist[2] = 0.0
         return fn, ftx, fty, ftz, mx, my, mz
     v_u = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
