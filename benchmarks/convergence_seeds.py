@@ -55,11 +55,12 @@ def run_seed(config: str, seed: int, control: bool, quarter: bool = False) -> di
     import numba
     import numpy as np
 
-    from pcdem_cli.analysis.press_curve import strain_at_stress, stress_at_strain
     from pcdem_cli.config.loader import load_config
+    from pcdem_cli.measure.plate_record import press_test, simulated_curve
+    from pcdem_cli.measure.press_curve import strain_at_stress, stress_at_strain
     from pcdem_cli.protocols.specimen import compaction, deposition, strike_off
     from pcdem_cli.protocols.specimen.convergence import MemoryRecord
-    from pcdem_cli.protocols.specimen.run import prepare, press_test, simulated_curve
+    from pcdem_cli.protocols.specimen.run import prepare
     from pcdem_cli.protocols.specimen.stage import RunContext
 
     numba.set_num_threads(1)

@@ -6,7 +6,7 @@ Settles the pour-cylinder packing with Hooke (stage A of pour_cylinder.md), then
 particle a paste layer inside the same outer radius (core 0.8 R, layer 0.2 R, so the contact
 network is unchanged) and times the pair-force kernel with each law, positions frozen, on the
 same pair list. Prints the time per step of the pair kernel and its ratio to Hooke. The laws'
-parameters are their config defaults (the Burger law with the paper's Table 2 and K = 1000).
+parameters are their config defaults (the Burger law with the paper's Table 2 and K = 1e5).
 """
 
 import argparse
@@ -16,8 +16,8 @@ import numba
 import numpy as np
 
 from pcdem_cli.config.contact import ContactConfig
-from pcdem_cli.engine import contact
 from pcdem_cli.engine.forces import pair_forces
+from pcdem_cli.laws import contact_force, registry
 from pcdem_cli.protocols import pour_benchmark as pb
 
 CORE_FRACTION = 0.8  # of the outer radius; the rest is paste
@@ -25,11 +25,9 @@ REPEATS = 2000
 
 
 def _time_pair_kernel(sim, law, params, n_hist):
-    p = sim.particles
+    particles, pairs, _ = sim.kernel_arrays()
     history = np.zeros((sim.owner.size, n_hist))
-    args = (sim.owner, sim.partner, p.position, p.velocity, p.angular_velocity, p.core_radius,
-            p.layer_thickness, p.mass_inertial, law, params, history, sim.dt, sim.force,
-            sim.moment, sim.arm)
+    args = (particles, pairs._replace(history=history), law, params, sim.dt)
     pair_forces(*args)
     t0 = time.perf_counter()
     for _ in range(REPEATS):
@@ -48,10 +46,11 @@ def main() -> None:
     sim.particles.layer_thickness[:] = outer - sim.particles.core_radius
     config = ContactConfig()
     costs = {}
-    for name in contact.COMPILED:
-        module = contact.law_module(name)
+    for module in registry.LAWS:
+        name = module.NAME
         params = module.pack(pb.hooke_contact() if name == "hooke" else config)
-        costs[name] = _time_pair_kernel(sim, contact.law_id(name), params, len(module.HISTORY))
+        costs[name] = _time_pair_kernel(sim, contact_force.law_id(name), params,
+                                        len(module.HISTORY))
     base = costs["hooke"][0]
     print(f"pairs listed: {sim.owner.size}, threads: {numba.get_num_threads()}")
     print(f"{'law':<14}{'pair kernel us/step':>20}{'contacts':>10}{'vs hooke':>10}")

@@ -85,11 +85,11 @@ def coefficients(sim, row, dt):
     phase = float(hist[B.STATE])
     k_m, e_m = vol * prm[B.B_KM], vol * prm[B.B_EM]
     k_k, e_k = vol * prm[B.B_KK], vol * prm[B.B_EK]
-    if phase == B.Phase.CORE:
+    if phase == B.CORE:
         k_n = prm[B.K_INNER]
-    elif phase == B.Phase.UNLOAD:  # the line from (u_max, F_B) to u_C = (1 - alpha)·u_max
+    elif phase == B.UNLOAD:  # the line from (u_max, F_B) to u_C = (1 - alpha)·u_max
         k_n = abs(hist[B.F_ELEMENT]) / max(prm[B.ALPHA] * hist[B.U_MAX], 1e-30)
-    elif phase == B.Phase.STRICTION:
+    elif phase == B.STRICTION:
         u_beta = hist[B.U_B] * (B.STRICTION_REFERENCE - prm[B.BETA]) / B.STRICTION_REFERENCE
         k_n = abs(hist[B.F_D]) / max(hist[B.U_D] - u_beta, 1e-30)
     elif vol > 0.0:  # LOAD / TENSION: the element's tangent over one step, 1/A
@@ -131,7 +131,7 @@ def margins(sim, dt, pair_limit_s):
         phases[PHASES.get(phase, "?")] = phases.get(PHASES.get(phase, "?"), 0) + 1
         wall = j < 0
         coord[i] += 1
-        if phase == B.Phase.CORE:
+        if phase == B.CORE:
             k_core_count[i] += 1
         outer = np.outer(nrm, nrm)
         local_k = k_n * outer + k_t * (np.eye(3) - outer)
@@ -150,7 +150,7 @@ def margins(sim, dt, pair_limit_s):
         else:
             j_ = j
             coord[j_] += 1
-            if phase == B.Phase.CORE:
+            if phase == B.CORE:
                 k_core_count[j_] += 1
             s = 1.0 / math.sqrt(m[i] * m[j_])
             for a in (i, j_):
@@ -192,19 +192,19 @@ def reversal_rates(sim, steps: int) -> dict:
             if twin.rebuilds != before_rebuilds:
                 continue
             state1, wstate1 = twin.history[:, B.STATE], twin.wall_history[:, :, B.STATE]
-            lost = (state0 == B.Phase.LOAD) & (state1 != B.Phase.LOAD) & (state1 != B.Phase.CORE)
-            wlost = ((wstate0 == B.Phase.LOAD) & (wstate1 != B.Phase.LOAD)
-                     & (wstate1 != B.Phase.CORE))
+            lost = (state0 == B.LOAD) & (state1 != B.LOAD) & (state1 != B.CORE)
+            wlost = ((wstate0 == B.LOAD) & (wstate1 != B.LOAD)
+                     & (wstate1 != B.CORE))
             resets += int(lost.sum() + wlost.sum())
             # cores parting: alpha = 0 sends a CORE contact straight to a fresh tensile element
-            exit_ = (state0 == B.Phase.CORE) & (state1 != B.Phase.CORE)
-            wexit = (wstate0 == B.Phase.CORE) & (wstate1 != B.Phase.CORE)
+            exit_ = (state0 == B.CORE) & (state1 != B.CORE)
+            wexit = (wstate0 == B.CORE) & (wstate1 != B.CORE)
             core_exits += int(exit_.sum() + wexit.sum())
-            core_contact_steps += int((state0 == B.Phase.CORE).sum()
-                                      + (wstate0 == B.Phase.CORE).sum())
+            core_contact_steps += int((state0 == B.CORE).sum()
+                                      + (wstate0 == B.CORE).sum())
             force_lost += float(fn0[lost].sum() + wfn0[wlost].sum())
-            loaded_contact_steps += int((state0 == B.Phase.LOAD).sum()
-                                        + (wstate0 == B.Phase.LOAD).sum())
+            loaded_contact_steps += int((state0 == B.LOAD).sum()
+                                        + (wstate0 == B.LOAD).sum())
         duration = n_steps * twin.dt
         loaded = loaded_contact_steps * twin.dt / duration  # mean loaded contacts
         out[label] = {"resets_per_contact_per_s": resets / max(loaded, 1e-30) / duration,

@@ -12,7 +12,7 @@ import sys
 
 import typer
 
-from . import commands
+from . import commands, jit
 from .errors import UserError
 
 app = typer.Typer(
@@ -34,6 +34,7 @@ _register_commands()
 
 
 def main() -> None:
+    jit.prepare()  # before any compiled kernel runs: stale cache cleared, threading layer chosen
     try:
         app()
     except UserError as err:

@@ -11,6 +11,13 @@ CONFIGS = ROOT / "configs"
 MIXES = ["G015", "G017", "G020", "G022", "Ca029", "Cb029"]
 
 
+def pytest_sessionstart(session):
+    """The suite is one long run: prepare Numba once before any kernel, as a command does."""
+    from pcdem_cli import jit
+
+    jit.prepare()
+
+
 @pytest.fixture
 def write_yaml(tmp_path):
     """Write ``text`` to ``tmp_path/name`` and return the path."""

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .press_curve import StressStrain
+from ..measure.press_curve import StressStrain
 
 
 @dataclass(frozen=True)

@@ -18,14 +18,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..io.run_file import read_provenance, read_series  # noqa: E402
-from ..protocols.specimen.run import STRAINS, press_test_from_dict, simulated_curve  # noqa: E402
+from ..io.tables import markdown, write_csv  # noqa: E402
+from ..measure.plate_record import (  # noqa: E402
+    REPORTED_STRAINS,
+    press_test_from_dict,
+    simulated_curve,
+)
+from ..measure.press_curve import StressStrain  # noqa: E402
+from ..units import MM_PER_M, MPA  # noqa: E402
 from .compaction_plot import plot_compaction  # noqa: E402
 from .envelope import Ensemble, ensemble  # noqa: E402
-from .press_curve import StressStrain  # noqa: E402
-from .tables import markdown, write_csv  # noqa: E402
 from .validation import validation_rows  # noqa: E402
-
-MPA = 1e6
 
 
 class RunFolder:
@@ -145,7 +148,7 @@ def run_summary(run: RunFolder, ens: Ensemble | None) -> dict:
 def _at_strains(ens: Ensemble | None) -> dict:
     """Stress (MPa) of the mean curve at the summary's strains; None where not reached."""
     out = {}
-    for e in STRAINS:
+    for e in REPORTED_STRAINS:
         value = None
         if ens is not None and ens.strain[-1] >= e:
             value = float(np.interp(e, ens.strain, ens.mean_Pa) / MPA)
@@ -158,7 +161,7 @@ def plot_state(run: RunFolder, path: Path) -> None:
     fig, axes = plt.subplots(1, 3, figsize=(12.0, 3.6), constrained_layout=True)
     for k, (series, s) in enumerate(zip(run.series, run.summaries, strict=True)):
         color, label = f"C{k}", f"seed {s['seeds'][0]}"
-        travel = (series["displacement_m"] - series["displacement_m"][0]) * 1e3
+        travel = (series["displacement_m"] - series["displacement_m"][0]) * MM_PER_M
         axes[0].plot(travel, series["porosity"], color=color, label=label)
         for name, style in (("contacts_paste", "-"), ("contacts_core", "--"),
                             ("contacts_wall", ":")):

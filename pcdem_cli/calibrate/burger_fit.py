@@ -17,7 +17,6 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.stats import qmc
 
-from ..config.contact import BurgerParams
 from ..io.two_sphere_csv import TwoSphereCurve
 from ..laws import burger
 from .two_sphere_setup import TwoSphereSetup, imposed_history
@@ -25,7 +24,7 @@ from .two_sphere_sim import burger_response
 
 #: the seven fitted values: alpha, beta, psi, then the four base coefficients (the switch
 #: elastic_recovery is a choice of the law, not a fitted value)
-NAMES = tuple(n for n, f in BurgerParams.model_fields.items() if f.annotation is not bool)
+NAMES = tuple(n for n, f in burger.Params.model_fields.items() if f.annotation is not bool)
 LINEAR = 3  # the first three are fitted as they are, the rest as log10
 LOWER = np.array([0.0, 0.05, 0.0, 2.0, 2.0, 2.0, 2.0])
 UPPER = np.array([0.95, 8.0, 5.0, 12.0, 12.0, 12.0, 12.0])

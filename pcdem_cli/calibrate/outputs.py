@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
 from ..analysis.panel_grid import panel_grid  # noqa: E402
-from ..analysis.tables import markdown, write_csv  # noqa: E402
+from ..io.tables import markdown, write_csv  # noqa: E402
 from ..provenance import versions  # noqa: E402
 from ..units import MM  # noqa: E402
 from .burger_fit import NAMES  # noqa: E402

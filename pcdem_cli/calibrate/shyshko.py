@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..config.contact import BurgerParams, ContactConfig
+from ..config.contact import ContactConfig
 from ..errors import UserError
 from ..io.two_sphere_csv import TwoSphereData
 from ..laws import burger
@@ -18,7 +18,7 @@ from .burger_fit import FitResult, fit_curve, model_force, r_squared
 from .two_sphere_setup import TwoSphereSetup
 
 PAPER_R2 = {200.0: 0.975, 100.0: 0.97, 50.0: 0.936, 20.0: 0.947, 10.0: 0.935}  # §5
-TABLE2 = BurgerParams().model_dump()  # the schema's defaults are Table 2
+TABLE2 = burger.Params().model_dump()  # the schema's defaults are Table 2
 
 
 @dataclass(frozen=True)

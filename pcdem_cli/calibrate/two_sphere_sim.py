@@ -1,7 +1,7 @@
 """Drive one Burger contact through an imposed overlap history, fast (one Numba loop).
 
-The law is called exactly as the engine calls it (``laws.burger.force``, then the enabled
-effects of ``laws.effects.chain``), with substeps so that
+The contact goes through ``laws.contact_force.contact_force``, the function the engine and
+the single-contact driver call (the law, then the enabled effects), with substeps so that
 each step is short against the element's time constants and the paste layer: the update is
 second-order accurate (laws/burgers_step.py), so this bounds the time-discretisation error.
 """
@@ -11,11 +11,9 @@ import math
 import numpy as np
 from numba import njit
 
-from ..laws import burger
-from ..laws.effects import chain
-
-N_EFFECT_HISTORY = len(chain.history_names())
-NO_EFFECTS = chain.pack_effects({})
+from .. import jit
+from ..laws import burger, contact_force
+from ..laws.contract import Contact
 
 SUBSTEP_TIME_FRACTION = 0.05  # Δt ≤ this × the shortest of η_kn/k_kn and η_mn/k_mn
 SUBSTEP_OVERLAP_FRACTION = 0.02  # |Δu| ≤ this × the paste thickness
@@ -28,16 +26,18 @@ def burger_response(time, overlap, r, t, params, effects=None):
     """Normal force (N) at each sample of ``overlap`` (m) at ``time`` (s); zero at the first.
 
     Two equal particles of core radius r and paste thickness t (m); ``params`` the packed
-    Burger row (laws.burger.PARAMS); ``effects`` the packed effect row (chain.pack_effects),
-    none by default.
+    Burger row (laws.burger.PARAMS); ``effects`` the packed effect row
+    (``laws.effects.registry.pack_effects``), none by default.
     """
-    return _response(time, overlap, r, t, params, NO_EFFECTS if effects is None else effects)
+    jit.prepare()
+    row = params if effects is None else np.concatenate([params, [1.0], effects])
+    width = contact_force.history_width(burger.NAME, row)
+    return _response(contact_force.law_id(burger.NAME), time, overlap, r, t, row, width)
 
 
 @njit(cache=True)
-def _response(time, overlap, r, t, params, effects):
-    hist = np.zeros(len(burger.HISTORY))
-    effect_hist = np.zeros(N_EFFECT_HISTORY)
+def _response(law, time, overlap, r, t, params, history_width):
+    hist = np.zeros(history_width)
     force = np.zeros(time.size)
     tau = min(params[burger.B_EK] / params[burger.B_KK], params[burger.B_EM] / params[burger.B_KM])
     for k in range(1, time.size):
@@ -50,12 +50,8 @@ def _response(time, overlap, r, t, params, effects):
         fn = 0.0
         for j in range(1, n + 1):
             u = overlap[k - 1] + du * j / n
-            fn, _, _, _ = burger.force(
-                u, du / dt, h, r, t, r, t, False, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, params, hist
-            )
-            fn, _, _, _ = chain.apply_effects(
-                u, du / dt, h, r, t, r, t, False, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0,
-                fn, 0.0, 0.0, 0.0, effects, effect_hist,
-            )  # fmt: skip
+            c = Contact(u, du / dt, h, r, t, r, t, False, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+                        0.0, 0.0, 0.0)
+            fn = contact_force.contact_force(law, c, params, hist)[0]
         force[k] = fn
     return force

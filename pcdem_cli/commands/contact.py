@@ -13,9 +13,13 @@ def register(app: typer.Typer) -> None:
         out: Path = typer.Option(Path("results/contact"), help="output folder"),
     ) -> None:
         """Single-contact driver: write DIR/contact.csv (force and state over time) and a plot."""
-        from ..laws.contact_run import run_contact_test  # compiles the laws: import when used
+        from ..analysis.contact_plot import plot_contact
+        from ..protocols.contact_test import run_contact_test
 
-        rec = run_contact_test(config, history, out)
+        cfg, rec = run_contact_test(config, history)
+        out.mkdir(parents=True, exist_ok=True)
+        rec.to_csv(out / "contact.csv")
+        plot_contact(rec, out / "contact.png", f"{cfg.contact.law} law: {history.name}")
         typer.echo(
             f"{len(rec.time_s)} samples, peak force {rec.force_N.max():.4g} N, "
             f"min force {rec.force_N.min():.4g} N -> {out / 'contact.csv'}"

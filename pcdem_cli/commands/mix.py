@@ -6,8 +6,8 @@ from pathlib import Path
 import typer
 
 from ..analysis.grading_plot import plot_grading
-from ..analysis.tables import markdown, write_csv
 from ..config import load_config
+from ..io.tables import markdown, write_csv
 from ..mix import build_population
 from ..mix.summary import class_rows, population_summary
 from ..provenance import provenance

@@ -10,12 +10,13 @@ from ..analysis.run_report import write_report
 from ..config import load_config
 from ..engine.numerics import EngineHealthError
 from ..errors import UserError
+from ..laws import registry
 from ..protocols.specimen.convergence import check_convergence, verdict
 from ..protocols.specimen.ensemble import run_specimens
 from .report import read_measured_or_fail
 
-#: the laws with a paste layer (Hooke is the benchmark's law, it knows no paste)
-SPECIMEN_LAWS = ("burger", "kelvin_voigt")
+#: the laws a specimen can use: those with a paste layer (Hooke, the benchmark's law, has none)
+SPECIMEN_LAWS = registry.paste_law_names()
 
 
 def register(app: typer.Typer) -> None:
@@ -28,7 +29,7 @@ def register(app: typer.Typer) -> None:
                                   "(seeds numerics.seed, +1, ...); the paper averages 5 glass, "
                                   "3 limestone"),
         law: str | None = typer.Option(None, "--law", help="override contact.law "
-                                       "(burger, kelvin_voigt)"),
+                                       f"({', '.join(SPECIMEN_LAWS)})"),
         measured: Path | None = typer.Option(None, "--measured", help="folder of measured "
                                              "curves (one CSV per specimen) to draw beside"),
         threads: int | None = typer.Option(None, "--threads", min=1, help="Numba threads of "

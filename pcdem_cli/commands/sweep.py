@@ -5,7 +5,7 @@ from pathlib import Path
 
 import typer
 
-from ..analysis.tables import markdown
+from ..io.tables import markdown
 from ..progress import format_seconds
 from ..sweep.run import SweepInterrupted, dry_run_rows, human_outcome, load_sweep, run_sweep
 

@@ -2,8 +2,8 @@
 
 from pydantic import Field, field_validator, model_validator
 
+from ..schema import NonNegative, Percent, Positive, PositiveInt, StrictModel
 from ..units import MM, PERCENT
-from .types import NonNegative, Percent, Positive, PositiveInt, StrictModel
 
 
 class MonoSize(StrictModel):

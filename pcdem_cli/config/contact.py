@@ -1,71 +1,27 @@
-"""Contact-law parameters (paper §4.3, Tables 2 and 3).
+"""The ``contact`` section of a config: which law, K, and the parameters of every law (paper
+§4.3, Tables 2 and 3).
+
+The law choice and the per-law sections are read from the law registry: each law declares its
+own section (``laws/<name>.py: Params``), so ``contact.<name>`` exists for every registered law
+and ``contact.law`` accepts exactly the registered names. The effects' parameters are checked
+against each effect's own ``Params`` the same way. What the paste laws share (the tangential
+law, the core contact) is declared here.
 
 Base coefficients are per unit of overlapped paste volume V_u (Eqs. 11-14): the contact's
-coefficient is V_u · K · base. K (Table 3) scales the four Burger base coefficients of Table 2
-from the Carbopol of the calibration to the stiffer paste of the mixes (§6.2); it does not
-scale the dimensionless α, β, ψ.
+coefficient is V_u · K · base. K (Table 3) scales the base coefficients that each law lists in
+its ``SCALED_BY_K`` (for the Burger law: the four of Table 2, from the Carbopol of the
+calibration to the stiffer paste of the mixes, §6.2); it does not scale the dimensionless
+α, β, ψ.
 """
 
 from typing import Any, Literal
 
-from pydantic import Field, ValidationError, field_validator
+from pydantic import Field, ValidationError, create_model, field_validator
 
-from .types import NonNegative, Positive, StrictModel, UnitInterval
-
-
-class BurgerParams(StrictModel):
-    """Normal law in the paste layer (§4.3.1); defaults are the calibration of Table 2."""
-
-    alpha: UnitInterval = Field(
-        0.0,
-        description="recovered fraction of u_max on unloading, u_C = (1-α)·u_max (Table 2)",
-    )
-    elastic_recovery: bool = Field(
-        True,
-        description="unloading recovers at least the Maxwell spring's elastic part F_B/k_m "
-        "(regularises α = 0's vertical drop; false: the printed line exactly)",
-    )
-    beta: Positive = Field(
-        1.333, description="Striction length factor: u_β = (0.8-β)/0.8 · u_b (Eq. 16, Table 2)"
-    )
-    psi: NonNegative = Field(
-        0.775, description="Tensile strength factor: F_t,max = -ψ·F_c,max (Eq. 15, Table 2)"
-    )
-    kelvin_stiffness_base_N_per_m4: Positive = Field(5.23e6, description="B_k,kn (Eq. 11, Table 2)")
-    kelvin_viscosity_base_N_s_per_m4: Positive = Field(
-        1.43e6, description="B_η,kn (Eq. 12, Table 2)"
-    )
-    maxwell_stiffness_base_N_per_m4: Positive = Field(
-        7.60e7, description="B_k,mn (Eq. 13, Table 2)"
-    )
-    maxwell_viscosity_base_N_s_per_m4: Positive = Field(
-        6.18e7, description="B_η,mn (Eq. 14, Table 2)"
-    )
-
-
-class KelvinVoigtParams(StrictModel):
-    """Baseline the paper argues against (§4.3.1): spring ∥ dashpot, both V_u · K · base.
-
-    Defaults: the Kelvin unit of Table 2 alone, so the two laws share their delayed response.
-    """
-
-    stiffness_base_N_per_m4: Positive = Field(
-        5.23e6, description="spring base coefficient (Table 2, B_k,kn)"
-    )
-    viscosity_base_N_s_per_m4: Positive = Field(
-        1.43e6, description="dashpot base coefficient (Table 2, B_η,kn)"
-    )
-
-
-class HookeParams(StrictModel):
-    """Linear spring-dashpot + Coulomb law of the shared pour benchmark (no paste, no K scaling)."""
-
-    stiffness_N_per_m: Positive = Field(1.0e4, description="normal spring k_n")
-    restitution: float = Field(
-        0.5, gt=0.0, le=1.0, description="normal restitution e of the dashpot"
-    )
-    friction: NonNegative = Field(0.5, description="Coulomb friction coefficient μ")
-    tangential_stiffness_ratio: Positive = Field(2.0 / 7.0, description="k_t / k_n")
+from ..laws import registry as laws
+from ..laws.contract import ContractError
+from ..laws.effects import registry as effect_registry
+from ..schema import NonNegative, Positive, StrictModel
 
 
 class TangentialParams(StrictModel):
@@ -93,39 +49,32 @@ class CoreParams(StrictModel):
     stiffness_N_per_m: Positive = Field(5.5e10, description="k_n,inner (Table 3)")
 
 
-class ContactConfig(StrictModel):
-    """Which contact law acts, and the values of all of them (only the chosen one is used)."""
+#: the value pcdem ships for K (configs/base/paper.yaml; the printed Table 3 value is 1000,
+#: docs/run.md "Calibration of K")
+SCALING_K = 1.0e5
 
-    law: Literal["burger", "kelvin_voigt", "hooke"] = Field(
-        "burger", description="normal law: the paper's Burger law or a baseline"
+
+class _ContactBase(StrictModel):
+    """The fields every contact section has before the per-law sections."""
+
+    law: Literal[laws.names()] = Field(
+        "burger", description="the contact law: " + "; ".join(
+            f"{law.NAME}: {law.SUMMARY}" for law in laws.LAWS)
     )
     scaling_K: Positive = Field(
-        1000.0, description="K, multiplies the base coefficients (Table 3, §6.2)"
-    )
-    burger: BurgerParams = BurgerParams()
-    kelvin_voigt: KelvinVoigtParams = KelvinVoigtParams()
-    hooke: HookeParams = HookeParams()
-    tangential: TangentialParams = TangentialParams()
-    core: CoreParams = CoreParams()
-    effects: dict[str, Any] = Field(
-        default_factory=dict,
-        description="optional extra physics by name (pcdem_cli/laws/effects), each with its "
-        "parameters; an effect not listed is off",
+        SCALING_K, description="K, multiplies each law's base coefficients (Table 3, §6.2; "
+        "pcdem's calibration, the paper prints 1000)"
     )
 
-    @field_validator("effects")
+    @field_validator("effects", check_fields=False)  # the field follows the law sections
     @classmethod
     def _validate_effects(cls, value: dict[str, Any]) -> dict[str, Any]:
-        if not value:  # the default: no registry needed (an effect module may be importing us)
-            return value
-        # Imported here: the effect registry lives with the laws, the schema of each effect too.
-        from pcdem_cli.laws.effects.chain import effect_names, get_effect
-
         out = {}
         for name, params in value.items():
-            if name not in effect_names():
-                raise ValueError(f"unknown effect {name!r}; known: {', '.join(effect_names())}")
-            model = get_effect(name).Params
+            if name not in effect_registry.effect_names():
+                raise ValueError(f"unknown effect {name!r}; known: "
+                                 f"{', '.join(effect_registry.effect_names())}")
+            model = effect_registry.get_effect(name).Params
             if isinstance(params, model):
                 out[name] = params
                 continue
@@ -137,3 +86,26 @@ class ContactConfig(StrictModel):
                 ]
                 raise ValueError("; ".join(problems)) from None
         return out
+
+
+_FIXED_FIELDS = ("law", "scaling_K", "tangential", "core", "effects")
+_clash = [name for name in laws.names() if name in _FIXED_FIELDS]
+if _clash:
+    raise ContractError(f"contact law name(s) {', '.join(_clash)} would shadow a field of the "
+                        "contact section; choose another NAME")
+
+#: Which contact law acts, and the values of every registered law (only the chosen one is used).
+ContactConfig = create_model(
+    "ContactConfig",
+    __base__=_ContactBase,
+    __module__=__name__,
+    **{law.NAME: (law.Params, law.Params()) for law in laws.LAWS if law.Params is not None},
+    tangential=(TangentialParams, TangentialParams()),
+    core=(CoreParams, CoreParams()),
+    effects=(dict[str, Any], Field(
+        default_factory=dict,
+        description="optional extra physics by name (pcdem_cli/laws/effects), each with its "
+        "parameters; an effect not listed is off")),
+)
+ContactConfig.__doc__ = ("Which contact law acts, and the values of every registered law (only "
+                         "the chosen one is used).")

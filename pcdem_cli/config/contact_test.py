@@ -2,10 +2,9 @@
 
 from pydantic import Field
 
+from ..schema import NonNegative, Positive, StrictModel
+from ..units import MM
 from .contact import ContactConfig
-from .types import NonNegative, Positive, StrictModel
-
-MM = 1.0e-3
 
 
 class BodyConfig(StrictModel):
@@ -13,6 +12,14 @@ class BodyConfig(StrictModel):
 
     core_radius_mm: Positive = Field(description="R_ag")
     paste_thickness_mm: NonNegative = Field(description="t_eq")
+
+    @property
+    def core_radius_m(self) -> float:
+        return self.core_radius_mm * MM
+
+    @property
+    def paste_thickness_m(self) -> float:
+        return self.paste_thickness_mm * MM
 
 
 class ContactTestConfig(StrictModel):

@@ -2,8 +2,8 @@
 
 from pydantic import Field, model_validator
 
+from ..schema import Positive, StrictModel
 from ..units import MM
-from .types import Positive, StrictModel
 
 
 class Mould(StrictModel):

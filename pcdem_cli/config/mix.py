@@ -2,13 +2,14 @@
 
 from pydantic import Field, model_validator
 
+from ..schema import StrictModel
+from ..units import MM_PER_M
 from .aggregate import AggregateConfig
 from .contact import ContactConfig
 from .geometry import GeometryConfig
 from .numerics import NumericsConfig
 from .paste import PasteConfig
 from .protocol import ProtocolConfig
-from .types import StrictModel
 
 
 class MixConfig(StrictModel):
@@ -30,7 +31,7 @@ class MixConfig(StrictModel):
                 f"geometry.funnel.height_mm {self.geometry.funnel.height_mm}: "
                 "the pour would overflow"
             )
-        largest_mm = max(self.aggregate.grading.sieves_m()) * 1.0e3
+        largest_mm = max(self.aggregate.grading.sieves_m()) * MM_PER_M
         if largest_mm >= self.geometry.mould.diameter_mm:
             raise ValueError(
                 f"the largest aggregate ({largest_mm:g} mm) does not fit the mould "

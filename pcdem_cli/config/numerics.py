@@ -1,14 +1,14 @@
 """Numerical choices of a run: time step, inertia and stiffness scaling, seed, output.
 
 The defaults leave the choice to the run ("auto"), which reports what it used; see the
-"Numerics" section of DESIGN.md for the orders of magnitude behind each knob.
+"Numerics: orders of magnitude" section of docs/design.md for the figures behind each knob.
 """
 
 from typing import Literal
 
 from pydantic import Field, model_validator
 
-from .types import Positive, StrictModel
+from ..schema import Positive, StrictModel
 
 
 def _fixed_needs(model, field: str):

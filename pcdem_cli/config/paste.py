@@ -5,7 +5,7 @@ The paste's constitutive parameters live in the contact section (``config/contac
 
 from pydantic import Field
 
-from .types import NonNegative, Percent, StrictModel
+from ..schema import NonNegative, Percent, StrictModel
 
 
 class PasteConfig(StrictModel):

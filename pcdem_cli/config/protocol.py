@@ -2,8 +2,8 @@
 
 from pydantic import Field
 
+from ..schema import Positive, PositiveInt, StrictModel
 from ..units import KN, MM, MPA, PER_MIN
-from .types import Positive, PositiveInt, StrictModel
 
 
 class DepositionConfig(StrictModel):
@@ -43,6 +43,10 @@ class DepositionConfig(StrictModel):
         3.0, description="simulated time limit; the run goes on, and says so, if not settled"
     )
     sampling_interval_s: Positive = Field(0.01, description="recording interval (simulated)")
+
+    @property
+    def fill_height_above_mould_m(self) -> float:
+        return self.fill_height_above_mould_mm * MM
 
 
 class StrikeOffConfig(StrictModel):

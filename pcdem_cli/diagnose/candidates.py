@@ -1,6 +1,6 @@
 """The candidate effects of a diagnosis: which parameters are fitted, in which bounds.
 
-Every effect of ``laws.effects.chain`` that applies to the experiment is a candidate; this file
+Every effect of ``laws.effects.registry`` that applies to the experiment is a candidate; this file
 only says how to fit it (the physics is in the effect's module). Magnitudes are fitted as
 log10 over wide bounds (they span decades); shape parameters as they are.
 """
@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..laws.effects import chain
+from ..laws.effects import registry as effect_registry
 
 
 @dataclass(frozen=True)
@@ -37,8 +37,9 @@ class Candidate:
         return {**self.fixed, **{f.name: f.value(v) for f, v in zip(self.fitted, x, strict=True)}}
 
     def row(self, x) -> np.ndarray:
-        effect = chain.get_effect(self.effect)
-        return chain.pack_effects({self.effect: effect.Params.model_validate(self.fields(x))})
+        effect = effect_registry.get_effect(self.effect)
+        params = effect.Params.model_validate(self.fields(x))
+        return effect_registry.pack_effects({self.effect: params})
 
     @property
     def lower(self) -> np.ndarray:
@@ -72,7 +73,7 @@ TWO_SPHERE = {
 def two_sphere_candidates() -> list[Candidate]:
     """Every registered effect that applies to the two-sphere test (a contract test checks
     that each has a fitting spec here)."""
-    return [TWO_SPHERE[e.NAME] for e in chain.EFFECTS if "two_sphere" in e.APPLIES_TO]
+    return [TWO_SPHERE[e.NAME] for e in effect_registry.EFFECTS if "two_sphere" in e.APPLIES_TO]
 
 
 #: how each effect is fitted at the specimen level: one magnitude each, the shape parameters
@@ -94,7 +95,7 @@ SPECIMEN = {
 
 def specimen_candidates(names: list[str] | None = None) -> list[Candidate]:
     """Every registered effect that applies to a specimen, or those of ``names``."""
-    known = [SPECIMEN[e.NAME] for e in chain.EFFECTS if "specimen" in e.APPLIES_TO]
+    known = [SPECIMEN[e.NAME] for e in effect_registry.EFFECTS if "specimen" in e.APPLIES_TO]
     if names is None:
         return known
     return [c for c in known if c.effect in names]

@@ -19,13 +19,12 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydantic import ValidationError
 
-from ..analysis.press_curve import StressStrain
-from ..config.loader import describe_error, merge
 from ..config.mix import MixConfig
+from ..config.overrides import with_effects
 from ..errors import UserError
 from ..io.compaction_csv import MeasuredSpecimen
+from ..measure.press_curve import StressStrain
 from ..protocols.specimen.curves import specimen_curves
 from . import compaction_map as cmap
 from .candidates import Candidate, specimen_candidates
@@ -68,18 +67,6 @@ def split_measured(measured: list[MeasuredSpecimen]):
     ordered = sorted(measured, key=lambda m: m.name)
     return ordered[0::2], ordered[1::2]
 
-
-def with_effects(cfg: MixConfig, effects: dict) -> MixConfig:
-    """``cfg`` with ``effects`` ({name: Params fields}) switched on as well."""
-    if not effects:
-        return cfg
-    try:
-        return MixConfig.model_validate(merge(cfg.model_dump(),
-                                              {"contact": {"effects": effects}}))
-    except ValidationError as e:
-        raise UserError(f"{cfg.name}: effects {effects}: "
-                        + "; ".join(describe_error(err, MixConfig) for err in e.errors())
-                        ) from None
 
 
 class Simulator:

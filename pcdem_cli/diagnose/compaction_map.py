@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..analysis.press_curve import StressStrain
+from ..measure.press_curve import StressStrain
 
 GRID_POINTS = 60
 STRETCHES = ("initial stretch", "middle stretch", "final stretch")

@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-from ..analysis.tables import write_csv  # noqa: E402
+from ..io.tables import write_csv  # noqa: E402
 from ..provenance import versions  # noqa: E402
 from ..units import MPA  # noqa: E402
 from . import compaction_map as cmap  # noqa: E402

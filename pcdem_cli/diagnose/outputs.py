@@ -12,7 +12,7 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 from ..analysis.panel_grid import panel_grid  # noqa: E402
-from ..analysis.tables import markdown, write_csv  # noqa: E402
+from ..io.tables import markdown, write_csv  # noqa: E402
 from ..provenance import versions  # noqa: E402
 from ..units import MM  # noqa: E402
 from . import select  # noqa: E402

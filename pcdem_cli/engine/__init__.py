@@ -2,11 +2,7 @@
 
 Kernels (``neighbors``, ``history``, ``forces``, ``integrate``, ``walls``, ``stepper``) take and
 return arrays only; ``simulation.Simulation`` is the thin Python driver that owns the arrays.
-The algorithm and its measured performance are described in docs/engine.md.
+The algorithm and its measured performance are described in docs/engine.md. Importing the
+package compiles and changes nothing; a ``Simulation`` prepares Numba when it is built
+(``pcdem_cli.jit.prepare``).
 """
-
-from .jit import drop_stale_cache
-from .threads import prefer_openmp
-
-drop_stale_cache()  # before any kernel can be loaded from Numba's on-disk cache
-prefer_openmp()  # before the first parallel loop starts the thread pool

@@ -11,10 +11,11 @@ its normal part gives u_dot = v_rel . n (positive approaching) and its tangentia
 dt, the tangential displacement increment passed to the law. The force on i is
 F_i = -fn n + ft, on j it is -F_i; the torques are a_i n x ft on i and a_j n x ft on j.
 
-Contact effects (``pcdem_cli.laws.effects``) see the relative angular velocity w_i - w_j and
-may add a couple M (rolling resistance): M on i, -M on j. ``moment`` then has six columns
-(``contact.moment_width``), n x ft and M; without effects it has three, and the only cost
-is one predictable branch per contact.
+The law and its effects are one call, ``laws.contact_force.contact_force``, inlined here.
+Effects (``pcdem_cli.laws.effects``) see the relative angular velocity w_i - w_j and may add
+a couple M (rolling resistance): M on i, -M on j. ``moment`` then has six columns
+(``contact_force.moment_width``), n x ft and M; without effects it has three, and the only
+cost is one predictable branch per contact.
 
 Nothing is accumulated here: each pair writes only its own row of ``force``, ``moment`` (n x
 ft, then M) and ``arm``, so the loop is free of races; ``integrate.advance_particles`` gathers
@@ -28,14 +29,20 @@ forgotten beyond, or when the law sets its state to 0.
 import numpy as np
 from numba import njit, prange
 
-from .contact import law_force, law_reach
-from .jit import PARALLEL_JIT
+from ..jit import PARALLEL_JIT
+from ..laws.contact_force import contact_force, contact_reach
+from ..laws.contract import Contact
 
 
 @njit(**PARALLEL_JIT)
-def pair_forces(owner, partner, x, v, w, core_radius, layer, mass_inertial, law, params,
-                history, dt, force, moment, arm):
-    """Fill force (m, 3), moment (m, 3 or 6) and arm (m, 2) of every listed pair."""
+def pair_forces(particles, pairs, law, params, dt):
+    """Fill force (m, 3), moment (m, 3 or 6) and arm (m, 2) of every listed pair
+    (``particles``: ``state.ParticleArrays``, ``pairs``: ``state.PairArrays``)."""
+    x, v, w = particles.x, particles.v, particles.w
+    core_radius, layer, mass_inertial = particles.core_radius, particles.layer, \
+        particles.mass_inertial
+    owner, partner, history = pairs.owner, pairs.partner, pairs.history
+    force, moment, arm = pairs.force, pairs.moment, pairs.arm
     couple = moment.shape[1] > 3
     for p in prange(owner.shape[0]):
         i = owner[p]
@@ -51,7 +58,7 @@ def pair_forces(owner, partner, x, v, w, core_radius, layer, mass_inertial, law,
         dist = np.sqrt(dist2)
         u = touching - dist
         if (dist2 >= touching * touching and not live) or (
-                u <= 0.0 and u <= -law_reach(law, layer[i], layer[j], params)):
+                u <= 0.0 and u <= -contact_reach(law, layer[i], layer[j], params)):
             # apart, with no contact to keep (or one stretched beyond the law's reach)
             if live:
                 history[p, :] = 0.0
@@ -77,12 +84,10 @@ def pair_forces(owner, partner, x, v, w, core_radius, layer, mass_inertial, law,
         dsz = (vz - u_dot * nz) * dt
         m_i, m_j = mass_inertial[i], mass_inertial[j]
         m_eff = m_i * m_j / (m_i + m_j)
-        fn, ftx, fty, ftz, mx, my, mz = law_force(
-            law, u, u_dot, dt, core_radius[i], layer[i], core_radius[j], layer[j], False, m_eff,
-            dsx, dsy, dsz, nx, ny, nz, w[i, 0] - w[j, 0], w[i, 1] - w[j, 1], w[i, 2] - w[j, 2],
-            params, hist)
-        if hist[0] == 0.0:
-            hist[:] = 0.0  # a forgotten contact restarts from a clean row
+        c = Contact(u, u_dot, dt, core_radius[i], layer[i], core_radius[j], layer[j], False,
+                    m_eff, dsx, dsy, dsz, nx, ny, nz, w[i, 0] - w[j, 0], w[i, 1] - w[j, 1],
+                    w[i, 2] - w[j, 2])
+        fn, ftx, fty, ftz, mx, my, mz = contact_force(law, c, params, hist)
         force[p, 0] = ftx - fn * nx
         force[p, 1] = fty - fn * ny
         force[p, 2] = ftz - fn * nz

@@ -15,7 +15,7 @@ per step does not grow with the length of the run.
 import numpy as np
 from numba import njit, prange
 
-from .jit import PARALLEL_JIT
+from ..jit import PARALLEL_JIT
 
 
 @njit(**PARALLEL_JIT)

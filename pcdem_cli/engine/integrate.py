@@ -26,8 +26,9 @@ loop when to rebuild without a serial pass over the particles.
 import numpy as np
 from numba import njit, prange
 
-from .contact import law_force, law_reach
-from .jit import JIT, PARALLEL_JIT
+from ..jit import JIT, PARALLEL_JIT
+from ..laws.contact_force import contact_force, contact_reach
+from ..laws.contract import Contact
 from .state import FLAG_FIXED
 from .walls import RECORD, VELOCITY, closest_point
 
@@ -42,10 +43,17 @@ def _damped(f, velocity, damping):
 
 
 @njit(**PARALLEL_JIT)
-def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gravity, inertia,
-                      flags, row_start, partner_start, partner_pairs, force, moment, arm,
-                      wall_kinds, walls, wall_near, wall_history, wall_force, law, params,
-                      gravity, damping, dt):
+def advance_particles(particles, pairs, wall_arrays, law, params, gravity, damping, dt):
+    """One step of every particle (module docstring); ``particles``, ``pairs`` and
+    ``wall_arrays`` are ``state.ParticleArrays``, ``PairArrays`` and ``WallArrays``."""
+    x, v, w, x_ref = particles.x, particles.v, particles.w, particles.x_ref
+    core_radius, layer, flags = particles.core_radius, particles.layer, particles.flags
+    mass_inertial, mass_gravity = particles.mass_inertial, particles.mass_gravity
+    inertia = particles.inertia
+    row_start, partner_start = pairs.row_start, pairs.partner_start
+    partner_pairs, force, moment, arm = pairs.partner_pairs, pairs.force, pairs.moment, pairs.arm
+    wall_kinds, walls, wall_near = wall_arrays.kinds, wall_arrays.rows, wall_arrays.near
+    wall_history, wall_force = wall_arrays.history, wall_arrays.force
     couple = moment.shape[1] > 3
     largest = 0.0
     for i in prange(x.shape[0]):
@@ -88,7 +96,7 @@ def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gr
                 continue  # the common case: far from this wall, no contact to keep
             dist = np.sqrt(dist2)
             u = r_t - dist
-            if u <= 0.0 and (not live or u <= -law_reach(law, layer[i], 0.0, params)):
+            if u <= 0.0 and (not live or u <= -contact_reach(law, layer[i], 0.0, params)):
                 wall_history[i, k, :] = 0.0
                 continue
             hist = wall_history[i, k]
@@ -97,12 +105,10 @@ def advance_particles(x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gr
             vy = v[i, 1] - walls[k, VELOCITY + 1] + dist * (w[i, 2] * nx - w[i, 0] * nz)
             vz = v[i, 2] - walls[k, VELOCITY + 2] + dist * (w[i, 0] * ny - w[i, 1] * nx)
             u_dot = vx * nx + vy * ny + vz * nz
-            fn, ftx, fty, ftz, mx, my, mz = law_force(
-                law, u, u_dot, dt, core_radius[i], layer[i], 0.0, 0.0, True, mass_inertial[i],
-                (vx - u_dot * nx) * dt, (vy - u_dot * ny) * dt, (vz - u_dot * nz) * dt,
-                nx, ny, nz, w[i, 0], w[i, 1], w[i, 2], params, hist)
-            if hist[0] == 0.0:
-                hist[:] = 0.0
+            c = Contact(u, u_dot, dt, core_radius[i], layer[i], 0.0, 0.0, True, mass_inertial[i],
+                        (vx - u_dot * nx) * dt, (vy - u_dot * ny) * dt, (vz - u_dot * nz) * dt,
+                        nx, ny, nz, w[i, 0], w[i, 1], w[i, 2])
+            fn, ftx, fty, ftz, mx, my, mz = contact_force(law, c, params, hist)
             cx, cy, cz = ftx - fn * nx, fty - fn * ny, ftz - fn * nz
             fx += cx
             fy += cy

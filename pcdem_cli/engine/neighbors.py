@@ -21,7 +21,7 @@ The list stays valid until some particle has moved more than skin/2 since the re
 import numpy as np
 from numba import njit, prange
 
-from .jit import JIT, PARALLEL_JIT
+from ..jit import JIT, PARALLEL_JIT
 
 #: the grid never has more cells than this many per particle (sparse, spread-out systems
 #: get larger cells instead of a huge empty grid)

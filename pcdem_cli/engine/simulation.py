@@ -10,13 +10,14 @@ No I/O and no printing happen here; protocols decide what to record.
 import numba
 import numpy as np
 
-from . import contact, neighbors
+from .. import jit
+from ..laws import contact_force
+from . import neighbors
 from .forces import largest_overlap_fraction
 from .history import carry_over
 from .numerics import EngineHealthError, HealthLimits, check_health
-from .state import Particles
+from .state import PairArrays, ParticleArrays, Particles, WallArrays
 from .stepper import run_steps
-from .threads import threading_layer
 from .walls import ORIGIN, near_walls, wall_arrays
 
 #: default health-check interval, steps
@@ -30,19 +31,22 @@ class Simulation:
     """A DEM system of spheres and analytic walls with one contact law.
 
     particles: ``state.Particles`` (copied); walls: iterable of (kind, row) from
-    ``walls``; law: a registered law name; params: its packed float64 row; dt: time step, s;
-    skin: Verlet skin, m; damping: local non-viscous damping coefficient (0 = off).
+    ``walls``; law: a registered law name; params: its packed float64 row
+    (``laws.contact_force.packed_params``); dt: time step, s; skin: Verlet skin, m; damping:
+    local non-viscous damping coefficient (0 = off). Building one prepares Numba for the run
+    (``pcdem_cli.jit.prepare``: stale cached kernels cleared, the threading layer chosen).
     """
 
     def __init__(self, particles: Particles, walls=(), *, law: str, params, dt: float,
                  skin: float, gravity=(0.0, 0.0, -9.81), damping: float = 0.0,
                  limits: HealthLimits = HealthLimits(), check_every: int = CHECK_EVERY):
+        jit.prepare()
         self.particles = particles.permuted(np.arange(particles.n))
         self.wall_kinds, self.walls = wall_arrays(walls)
         self.law_name = law
-        self.law = contact.law_id(law)
+        self.law = contact_force.law_id(law)
         self.params = np.ascontiguousarray(params, dtype=np.float64)
-        self.n_history = contact.history_width(law, self.params)
+        self.n_history = contact_force.history_width(law, self.params)
         self.dt = float(dt)
         self.skin = float(skin)
         self.gravity = np.asarray(gravity, dtype=np.float64)
@@ -71,7 +75,7 @@ class Simulation:
 
     def _reach(self) -> float:
         t_max = float(self.particles.layer_thickness.max()) if self.particles.n else 0.0
-        return contact.law_reach(self.law, t_max, t_max, self.params)
+        return contact_force.contact_reach(self.law, t_max, t_max, self.params)
 
     def _rebuild(self, new_slot_of_old: np.ndarray) -> None:
         """Reorder in cell order and rebuild pairs; new_slot_of_old maps the current slots
@@ -97,7 +101,7 @@ class Simulation:
         self.partner_start, self.partner_pairs = neighbors.build_partner_index(partner, p.n)
         m = partner.shape[0]
         self.force = np.zeros((m, 3))
-        self.moment = np.zeros((m, contact.moment_width(self.law_name, self.params)))
+        self.moment = np.zeros((m, contact_force.moment_width(self.law_name, self.params)))
         self.arm = np.zeros((m, 2))
         self.wall_near = near_walls(self.wall_kinds, self.walls, p.position, p.outer_radius,
                                     reach_skin)
@@ -128,17 +132,21 @@ class Simulation:
         finally:
             numba.set_num_threads(threads)
 
-    def _run_compiled(self, n_steps: int) -> tuple[int, bool]:
+    def kernel_arrays(self) -> tuple[ParticleArrays, PairArrays, WallArrays]:
+        """The arrays the compiled kernels take, grouped as they take them (views, no copy)."""
         p = self.particles
+        return (ParticleArrays(p.position, p.velocity, p.angular_velocity,
+                               self.position_at_rebuild, p.core_radius, p.layer_thickness,
+                               p.mass_inertial, p.mass_gravity, p.moment_of_inertia, p.flags),
+                PairArrays(self.owner, self.partner, self.row_start, self.partner_start,
+                           self.partner_pairs, self.history, self.force, self.moment, self.arm),
+                WallArrays(self.wall_kinds, self.walls, self.wall_near, self.wall_history,
+                           self.wall_force, self.reaction))
+
+    def _run_compiled(self, n_steps: int) -> tuple[int, bool]:
         half_skin2 = (0.5 * self.skin) ** 2
-        done, stale = run_steps(
-            n_steps, self.dt, half_skin2, p.position, p.velocity, p.angular_velocity,
-            self.position_at_rebuild, p.core_radius, p.layer_thickness, p.mass_inertial,
-            p.mass_gravity, p.moment_of_inertia, p.flags, self.owner, self.partner,
-            self.row_start, self.partner_start, self.partner_pairs, self.history, self.force,
-            self.moment, self.arm, self.wall_kinds, self.walls, self.wall_near,
-            self.wall_history, self.wall_force, self.reaction, self.law, self.params,
-            self.gravity, self.damping)
+        done, stale = run_steps(n_steps, self.dt, half_skin2, *self.kernel_arrays(), self.law,
+                                self.params, self.gravity, self.damping)
         self.step_count += done
         return done, stale
 
@@ -169,9 +177,9 @@ class Simulation:
         """Switch to another compiled contact law; every contact restarts from a clean history
         (the laws' history layouts differ), its force rebuilt from the geometry at once."""
         self.law_name = law
-        self.law = contact.law_id(law)
+        self.law = contact_force.law_id(law)
         self.params = np.ascontiguousarray(params, dtype=np.float64)
-        self.n_history = contact.history_width(law, self.params)
+        self.n_history = contact_force.history_width(law, self.params)
         self.history = np.zeros((self.owner.size, self.n_history))
         self.wall_history = np.zeros((self.particles.n, len(self.wall_kinds), self.n_history))
         self._rebuild(np.arange(self.particles.n, dtype=np.int64))
@@ -207,7 +215,7 @@ class Simulation:
                 "inertia_scaling_min": float(scaling.min()),
                 "inertia_scaling_max": float(scaling.max()),
                 "threads": numba.get_num_threads(),
-                "threading_layer": threading_layer(), "steps": self.step_count,
+                "threading_layer": jit.threading_layer(), "steps": self.step_count,
                 "rebuilds": self.rebuilds, "contacts_lost_at_rebuild": self.contacts_lost}
 
     def kinetic_energy(self) -> float:

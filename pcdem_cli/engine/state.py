@@ -9,12 +9,28 @@ Masses: ``mass_inertial`` divides forces (it may be scaled up, "mass scaling"), 
 ``mass_gravity`` gives the weight and always keeps the true mass.
 """
 
+from collections import namedtuple
 from dataclasses import dataclass, fields
 
 import numpy as np
 
 #: flag bit: the particle does not move (its forces are still computed)
 FLAG_FIXED = 1
+
+# What the compiled kernels take, grouped (Numba passes a namedtuple of arrays as one typed
+# record; the kernels unpack it before their loops, so the grouping costs nothing).
+#: the particles: positions, half-step velocities, positions at the last rebuild, radii,
+#: masses, moments of inertia, flags (``Particles`` and ``Simulation.position_at_rebuild``)
+ParticleArrays = namedtuple("ParticleArrays", ("x", "v", "w", "x_ref", "core_radius", "layer",
+                                               "mass_inertial", "mass_gravity", "inertia",
+                                               "flags"))
+#: the listed pairs (CSR rows by owner, the partner index), their contact history and the
+#: per-pair force, moment and lever arms the pair kernel writes
+PairArrays = namedtuple("PairArrays", ("owner", "partner", "row_start", "partner_start",
+                                       "partner_pairs", "history", "force", "moment", "arm"))
+#: the walls: kinds, rows, which are near each particle, the wall-contact history, the forces
+#: on recorded walls and their summed reactions
+WallArrays = namedtuple("WallArrays", ("kinds", "rows", "near", "history", "force", "reaction"))
 
 
 @dataclass

@@ -10,9 +10,9 @@ rebuild, not once per step.
 
 from numba import njit
 
+from ..jit import JIT
 from .forces import pair_forces
 from .integrate import advance_particles
-from .jit import JIT
 from .walls import ORIGIN, RECORD, VELOCITY
 
 
@@ -34,19 +34,19 @@ def _wall_reactions(walls, wall_force, reaction):
 
 
 @njit(**JIT)
-def run_steps(n_steps, dt, half_skin2, x, v, w, x_ref, core_radius, layer, mass_inertial,
-              mass_gravity, inertia, flags, owner, partner, row_start, partner_start,
-              partner_pairs, history, force, moment, arm, wall_kinds, walls, wall_near,
-              wall_history, wall_force, reaction, law, params, gravity, damping):
-    """Advance up to n_steps; returns (steps done, whether the pair list must be rebuilt)."""
+def run_steps(n_steps, dt, half_skin2, particles, pairs, wall_arrays, law, params, gravity,
+              damping):
+    """Advance up to n_steps; returns (steps done, whether the pair list must be rebuilt).
+
+    ``particles``, ``pairs``, ``wall_arrays``: ``state.ParticleArrays``, ``PairArrays``,
+    ``WallArrays``; ``law``, ``params``: the law id and the packed row (``laws.contact_force``).
+    """
+    walls = wall_arrays.rows
     for step in range(n_steps):
-        pair_forces(owner, partner, x, v, w, core_radius, layer, mass_inertial, law, params,
-                    history, dt, force, moment, arm)
-        largest = advance_particles(
-            x, v, w, x_ref, core_radius, layer, mass_inertial, mass_gravity, inertia, flags,
-            row_start, partner_start, partner_pairs, force, moment, arm, wall_kinds, walls,
-            wall_near, wall_history, wall_force, law, params, gravity, damping, dt)
-        _wall_reactions(walls, wall_force, reaction)
+        pair_forces(particles, pairs, law, params, dt)
+        largest = advance_particles(particles, pairs, wall_arrays, law, params, gravity, damping,
+                                    dt)
+        _wall_reactions(walls, wall_arrays.force, wall_arrays.reaction)
         for k in range(walls.shape[0]):
             for d in range(3):
                 walls[k, ORIGIN + d] += dt * walls[k, VELOCITY + d]

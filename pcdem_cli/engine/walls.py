@@ -27,7 +27,7 @@ point, give the kind a number, and add one line to ``closest_point``.
 import numpy as np
 from numba import njit, prange
 
-from .jit import JIT, PARALLEL_JIT
+from ..jit import JIT, PARALLEL_JIT
 
 # Row layout of a wall.
 ORIGIN = 0  # 3 values: a point of the wall / of its axis, m
@@ -158,10 +158,6 @@ def retired():
     Walls keep their slots for a whole run, so removing the funnel at the strike-off or
     bringing in the press plate changes values, never the shape of the compiled arrays."""
     return PLANE, _row((0.0, 0.0, _RETIRED_DISTANCE), (0.0, 0.0, 1.0))
-
-
-#: wall constructors by name, for protocols that build walls from configs
-REGISTRY = {"plane": plane, "disk": disk, "cylinder": cylinder, "cone_frustum": cone_frustum}
 
 
 def wall_arrays(walls) -> tuple[np.ndarray, np.ndarray]:

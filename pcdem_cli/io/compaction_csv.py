@@ -3,7 +3,7 @@
 Three layouts are recognised from the header:
 
 - a raw press log, columns ``time_s, displacement_mm, load_kN``: processed exactly as the
-  paper's test method (``analysis.press_curve``: pre-load, strain on 200 mm, stop criteria,
+  paper's test method (``measure.press_curve``: pre-load, strain on 200 mm, stop criteria,
   stress-increment filter);
 - an already processed curve, columns ``strain, stress_MPa``;
 - a WebPlotDigitizer export: two numeric columns and no header, read as strain (a fraction)
@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.press_curve import PressTest, StressStrain, process_press_log
 from ..errors import UserError
+from ..measure.press_curve import PressTest, StressStrain, process_press_log
 from ..units import KN, MM, MPA
 from .csv_rows import csv_files, is_number, number, read_csv_rows
 

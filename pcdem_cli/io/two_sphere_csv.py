@@ -110,11 +110,11 @@ def _curve(
             f"within speed {speed:g} mm/min"
         )
     implied = float(np.median(np.abs(np.diff(s)) / np.diff(t)))  # mm/s
-    nominal = speed / 60.0
+    nominal = speed * PER_MIN
     if abs(implied - nominal) > SPEED_TOLERANCE * nominal:
         raise UserError(
             f"{file}: row {rows[0]}: speed_mm_per_min = {speed:g}, but separation_mm changes at "
-            f"{60.0 * implied:.3g} mm/min; allowed: within {SPEED_TOLERANCE:.0%} "
+            f"{implied / PER_MIN:.3g} mm/min; allowed: within {SPEED_TOLERANCE:.0%} "
             "of the nominal speed"
         )
     return TwoSphereCurve(speed, t, s * MM, f)

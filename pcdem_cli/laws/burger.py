@@ -1,6 +1,7 @@
 """The paper's bi-phasic Burger contact law (Pieralisi, Cavalaro & Aguado, §4.3).
 
-Normal direction, a state machine per contact (phase codes in ``Phase``; see docs/laws.md):
+Normal direction, a state machine per contact (the phase codes ``LOAD`` ... ``CORE``
+of the ``state`` slot; see docs/laws.md):
 
 LOAD       paste layer loading: Burgers element (burgers_step, Eq. 5 corrected) whose four
            coefficients are V_u·K·B (Eqs. 11-14), V_u the overlapped paste volume (Eqs. 3-4)
@@ -31,10 +32,47 @@ with a Bingham element, k_t and η_t from Eqs. 19-20, yield V_u·F_y,base, Coulo
 
 import numpy as np
 from numba import njit
+from pydantic import Field
 
+from ..schema import NonNegative, Positive, StrictModel, UnitInterval
 from .burgers_step import burgers_step
 from .geometry import core_contact_overlap, paste_overlap_volume
 from .tangential import bingham_hooke, cap_magnitude, rotate_into_plane
+
+NAME = "burger"
+SUMMARY = "the paper's Burger law in the paste layer, Eq. 17 between the cores (§4.3)"
+PASTE_LAYER = True
+
+
+class Params(StrictModel):
+    """Normal law in the paste layer (§4.3.1); defaults are the calibration of Table 2."""
+
+    alpha: UnitInterval = Field(
+        0.0,
+        description="recovered fraction of u_max on unloading, u_C = (1-α)·u_max (Table 2)",
+    )
+    elastic_recovery: bool = Field(
+        True,
+        description="unloading recovers at least the Maxwell spring's elastic part F_B/k_m "
+        "(regularises α = 0's vertical drop; false: the printed line exactly)",
+    )
+    beta: Positive = Field(
+        1.333, description="Striction length factor: u_β = (0.8-β)/0.8 · u_b (Eq. 16, Table 2)"
+    )
+    psi: NonNegative = Field(
+        0.775, description="Tensile strength factor: F_t,max = -ψ·F_c,max (Eq. 15, Table 2)"
+    )
+    kelvin_stiffness_base_N_per_m4: Positive = Field(5.23e6, description="B_k,kn (Eq. 11, Table 2)")
+    kelvin_viscosity_base_N_s_per_m4: Positive = Field(
+        1.43e6, description="B_η,kn (Eq. 12, Table 2)"
+    )
+    maxwell_stiffness_base_N_per_m4: Positive = Field(
+        7.60e7, description="B_k,mn (Eq. 13, Table 2)"
+    )
+    maxwell_viscosity_base_N_s_per_m4: Positive = Field(
+        6.18e7, description="B_η,mn (Eq. 14, Table 2)"
+    )
+
 
 HISTORY = (
     "state",
@@ -68,6 +106,11 @@ PARAMS = (
     "mu_core",
     "elastic_recovery",
 )
+#: K scales Table 2's four coefficients (§6.2) and so the tangential pair derived from them;
+#: Table 3's "Yield" was calibrated on the mixes themselves and is not scaled
+SCALED_BY_K = ("k_kn_base", "eta_kn_base", "k_mn_base", "eta_mn_base", "k_t_base", "eta_t_base")
+COEFFICIENTS = {"k_kn_N_per_m": "k_kn_base", "eta_kn_N_s_per_m": "eta_kn_base",
+                "k_mn_N_per_m": "k_mn_base", "eta_mn_N_s_per_m": "eta_mn_base"}
 
 (STATE, U_PREV, F_ELEMENT, F_KELVIN, U_MAX, F_C_MAX, U_B, U_D, F_D, F_CORE, FN) = range(11)
 FT_X, FT_Y, FT_Z = 11, 12, 13
@@ -75,18 +118,8 @@ FT_X, FT_Y, FT_Z = 11, 12, 13
  ELASTIC) = range(14)
 
 
-class Phase:
-    """Values of the ``state`` slot (0: no contact)."""
-
-    NONE = 0.0
-    LOAD = 1.0
-    UNLOAD = 2.0
-    TENSION = 3.0
-    STRICTION = 4.0
-    CORE = 5.0
-
-
-_LOAD, _UNLOAD, _TENSION, _STRICTION, _CORE = 1.0, 2.0, 3.0, 4.0, 5.0
+#: values of the ``state`` slot (0: no contact)
+LOAD, UNLOAD, TENSION, STRICTION, CORE = 1.0, 2.0, 3.0, 4.0, 5.0
 STRICTION_REFERENCE = 0.8  # the 0.8 of Eq. 16: β = 0.8 puts u_β at touching (u = 0)
 _MAX_TRANSITIONS = 8  # phase changes within one step; each path needs at most four
 
@@ -109,11 +142,16 @@ def pack(contact) -> np.ndarray:
     row[ALPHA], row[BETA], row[PSI] = b.alpha, b.beta, b.psi
     row[K_INNER] = contact.core.stiffness_N_per_m
     row[B_KT], row[B_ET] = k_t, eta_t
-    # Table 3 "Yield" was calibrated on the mixes themselves, so it is not scaled by K.
     row[B_Y] = tan.yield_base_N_per_m3
     row[MU_LAYER], row[MU_CORE] = tan.layer_friction, tan.core_friction
     row[ELASTIC] = 1.0 if b.elastic_recovery else 0.0
     return row
+
+
+def step_limits(params, volume_m3: float) -> tuple[float, float]:
+    """The stiffer of the Maxwell and Kelvin springs at ``volume_m3``; no explicit dashpot (the
+    trapezoidal Burgers step is implicit: its tangent stiffness is below k_mn, burgers_step)."""
+    return volume_m3 * max(params[B_KM], params[B_KK]), 0.0
 
 
 @njit(cache=True)
@@ -162,7 +200,7 @@ def _start_unloading(u_max, r_i, t_i, r_j, t_j, wall, params, hist):
             recovered = max(recovered, f_b / k_m)
     hist[U_MAX] = u_max
     hist[U_B] = max(u_max - recovered, 0.0)
-    hist[STATE] = _UNLOAD
+    hist[STATE] = UNLOAD
 
 
 @njit(cache=True)
@@ -180,12 +218,12 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
             return 0.0, volume
         for k in range(FT_X):
             hist[k] = 0.0
-        hist[STATE] = _LOAD  # a new contact starts at touching, u_prev = 0, unloaded element
+        hist[STATE] = LOAD  # a new contact starts at touching, u_prev = 0, unloaded element
     u_cmax = core_contact_overlap(t_i, t_j, wall)
     for _ in range(_MAX_TRANSITIONS):
         phase = hist[STATE]
         u_from = hist[U_PREV]
-        if phase == _LOAD:
+        if phase == LOAD:
             if u < u_from:  # reversal: (u_from, F_element) is the last loaded point B
                 _start_unloading(u_from, r_i, t_i, r_j, t_j, wall, params, hist)
                 continue
@@ -198,10 +236,10 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
             if u > u_cmax:
                 hist[F_CORE] = hist[F_ELEMENT]
                 hist[F_C_MAX] = max(hist[F_C_MAX], hist[F_CORE])
-                hist[STATE] = _CORE
+                hist[STATE] = CORE
                 continue
             return hist[F_ELEMENT], volume
-        if phase == _CORE:
+        if phase == CORE:
             if u >= u_cmax:
                 hist[U_PREV] = u
                 return hist[F_CORE] + params[K_INNER] * (u - u_cmax), volume
@@ -209,11 +247,11 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
             _start_unloading(u_cmax, r_i, t_i, r_j, t_j, wall, params, hist)
             hist[U_PREV] = u_cmax
             continue
-        if phase == _UNLOAD:
+        if phase == UNLOAD:
             u_max, u_c = hist[U_MAX], hist[U_B]
             if u > u_max:  # reloaded past B: the element resumes where it was left
                 hist[U_PREV] = u_max
-                hist[STATE] = _LOAD
+                hist[STATE] = LOAD
                 continue
             if u > u_c:
                 hist[U_PREV] = u
@@ -222,9 +260,9 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
             hist[U_PREV] = u_c
             hist[F_ELEMENT] = 0.0
             hist[F_KELVIN] = 0.0
-            hist[STATE] = _TENSION
+            hist[STATE] = TENSION
             continue
-        if phase == _TENSION:
+        if phase == TENSION:
             u_end = max(u, 0.0)
             f, volume = _element_step(u_from, u_end, dt, r_i, t_i, r_j, t_j, wall, params, hist)
             hist[U_PREV] = u_end
@@ -233,20 +271,20 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
                 hist[F_ELEMENT] = f_t_max
                 hist[U_D] = u_end
                 hist[F_D] = f_t_max
-                hist[STATE] = _STRICTION
+                hist[STATE] = STRICTION
                 continue
             if u < u_end:
                 # Paste overlap used up before F_t,max: Eq. 5 degenerates (V_u = 0), so the
                 # striction starts here, from the current force.
                 hist[U_D] = u_end
                 hist[F_D] = f
-                hist[STATE] = _STRICTION
+                hist[STATE] = STRICTION
                 continue
             if f > 0.0:
                 hist[F_C_MAX] = max(hist[F_C_MAX], f)
-                hist[STATE] = _LOAD
+                hist[STATE] = LOAD
             return f, volume
-        if phase == _STRICTION:
+        if phase == STRICTION:
             u_beta = hist[U_B] * (STRICTION_REFERENCE - params[BETA]) / STRICTION_REFERENCE
             u_d = hist[U_D]
             if u <= u_beta or u_d <= u_beta:
@@ -255,7 +293,7 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
             if u > u_d:  # approaching again: back onto the tensile element at D
                 hist[F_ELEMENT] = hist[F_D]
                 hist[U_PREV] = u_d
-                hist[STATE] = _TENSION
+                hist[STATE] = TENSION
                 continue
             hist[U_PREV] = u
             return hist[F_D] * (u - u_beta) / (u_d - u_beta), volume
@@ -264,8 +302,10 @@ def normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist):
 
 
 @njit(cache=True)
-def force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz, params, hist):
-    """Contract entry point (see pcdem_cli.laws): normal state machine, then the tangential law."""
+def force(c, params, hist):
+    """The contract's entry point (laws/contract.py): normal state machine, then the tangential
+    law."""
+    u, dt, r_i, t_i, r_j, t_j, wall = c.u, c.dt, c.r_i, c.t_i, c.r_j, c.t_j, c.wall
     fn, volume = normal_force(u, dt, r_i, t_i, r_j, t_j, wall, params, hist)
     if hist[STATE] == 0.0:
         for k in range(hist.shape[0]):
@@ -274,20 +314,10 @@ def force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, 
     hist[FN] = fn
     if volume < 0.0:  # no element step this call (unloading, striction, cores)
         volume = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
-    fx, fy, fz = rotate_into_plane(hist[FT_X], hist[FT_Y], hist[FT_Z], nx, ny, nz)
-    fx, fy, fz = bingham_hooke(
-        fx,
-        fy,
-        fz,
-        volume * params[B_KT],
-        volume * params[B_ET],
-        volume * params[B_Y],
-        dt,
-        dsx,
-        dsy,
-        dsz,
-    )
-    mu = params[MU_CORE] if hist[STATE] == _CORE else params[MU_LAYER]
+    fx, fy, fz = rotate_into_plane(hist[FT_X], hist[FT_Y], hist[FT_Z], c.nx, c.ny, c.nz)
+    fx, fy, fz = bingham_hooke(fx, fy, fz, volume * params[B_KT], volume * params[B_ET],
+                               volume * params[B_Y], dt, c.dsx, c.dsy, c.dsz)
+    mu = params[MU_CORE] if hist[STATE] == CORE else params[MU_LAYER]
     fx, fy, fz = cap_magnitude(fx, fy, fz, mu * abs(fn))
     hist[FT_X] = fx
     hist[FT_Y] = fy

@@ -45,18 +45,3 @@ def burgers_step(du, dt, f_prev, f_kelvin, k_m, eta_m, k_k, eta_k):
     f_new = (du + kelvin_flow * f_kelvin - d * f_prev) / a
     du_k = kelvin_flow * (0.5 * (f_prev + f_new) - f_kelvin)
     return f_new, f_kelvin + k_k * du_k
-
-
-@njit(cache=True)
-def burgers_step_for_force(f_new, dt, f_prev, f_kelvin, k_m, eta_m, k_k, eta_k):
-    """The inverse step: the overlap increment that brings the force to ``f_new``.
-
-    Returns ``(Δu, F_k^{n+1})``; used to verify creep under an imposed force.
-    """
-    kelvin_flow = dt / (eta_k * (1.0 + k_k * dt / (2.0 * eta_k)))
-    flow = 0.5 * kelvin_flow + dt / (2.0 * eta_m)
-    a = flow + 1.0 / k_m
-    d = flow - 1.0 / k_m
-    du = a * f_new + d * f_prev - kelvin_flow * f_kelvin
-    du_k = kelvin_flow * (0.5 * (f_prev + f_new) - f_kelvin)
-    return du, f_kelvin + k_k * du_k

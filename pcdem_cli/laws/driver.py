@@ -1,8 +1,9 @@
 """Single-contact driver: impose an overlap (or force) history on one contact, record the response.
 
-The building block of the two-sphere calibration (paper §5, Shyshko et al.) and of the law tests.
-The contact normal is +z and an optional tangential displacement acts along +x. The law is the
-one the config names, with its enabled effects, called exactly as the engine calls it.
+The building block of the law tests and of ``pcdem contact``. The contact normal is +z and an
+optional tangential displacement acts along +x; the bodies do not rotate. The law is the one
+the config names, with its enabled effects, through the same compiled function the engine
+inlines (``contact_force``).
 """
 
 import csv
@@ -13,10 +14,12 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import brentq
 
+from .. import jit
+from ..units import MM
+from . import contact_force, registry
+from .contract import contact as make_contact
 from .geometry import paste_overlap_volume
-from .registry import Layout
 
-M_TO_MM = 1.0e3
 _NORMAL = (0.0, 0.0, 1.0)
 
 
@@ -49,11 +52,11 @@ class ContactRecord:
         """``time_s, overlap_mm, force_N``, then tangential and volume, state, coefficients."""
         columns = {
             "time_s": self.time_s,
-            "overlap_mm": self.overlap_m * M_TO_MM,
+            "overlap_mm": self.overlap_m / MM,
             "force_N": self.force_N,
-            "tangential_mm": self.tangential_m * M_TO_MM,
+            "tangential_mm": self.tangential_m / MM,
             "tangential_force_N": self.tangential_force_N,
-            "volume_mm3": self.volume_m3 * M_TO_MM**3,
+            "volume_mm3": self.volume_m3 / MM**3,
         }
         columns.update({f"hist_{k}": v for k, v in self.state.items()})
         columns.update(self.coefficients)
@@ -65,30 +68,27 @@ class ContactRecord:
 
 
 class _Contact:
-    """One contact's history row and the composed law call (law, then effects)."""
+    """One contact's history row and its force call (the law, then the effects)."""
 
     def __init__(self, contact, pair: Pair):
-        self.layout = Layout(contact)
+        jit.prepare()
         self.pair = pair
-        self.hist = np.zeros(len(self.layout.history))
+        self.law = contact_force.law_id(contact.law)
+        self.params = contact_force.packed_params(contact)
+        self.hist = np.zeros(contact_force.history_width(contact.law, self.params))
 
     def call(self, hist, u, u_dot, dt, ds):
-        p, lay = self.pair, self.layout
-        kin = (u, u_dot, dt, p.core_radius_i_m, p.paste_i_m, p.core_radius_j_m, p.paste_j_m,
-               p.wall, p.mass_eff_kg, ds, 0.0, 0.0, *_NORMAL)  # fmt: skip
-        out = lay.law.force(*kin, lay.law_params, hist[: lay.n_law])
-        if hist[0] == 0.0:
-            return out
-        return lay.apply_effects(
-            *kin,
-            *out,
-            lay.effect_params,
-            hist[lay.n_law :],
-        )
+        """(fn, ftx) of one step to overlap u; ``hist`` is updated."""
+        p = self.pair
+        c = make_contact(u, u_dot, dt, p.core_radius_i_m, p.paste_i_m, p.core_radius_j_m,
+                         p.paste_j_m, p.wall, p.mass_eff_kg, ds=(ds, 0.0, 0.0), n=_NORMAL)
+        fn, ftx, _, _, _, _, _ = contact_force.contact_force(self.law, c, self.params, hist)
+        return fn, ftx
 
 
 def _record(contact, pair, time_s, overlap_m, tangential_m, forces, hists) -> ContactRecord:
-    layout = Layout(contact)
+    law = registry.get_law(contact.law)
+    params = contact_force.packed_params(contact)
     hists = np.asarray(hists)
     volume = np.array(
         [
@@ -103,15 +103,8 @@ def _record(contact, pair, time_s, overlap_m, tangential_m, forces, hists) -> Co
             for u in overlap_m
         ]
     )
-    coefficients = {}
-    if contact.law == "burger":
-        b, k = contact.burger, contact.scaling_K
-        coefficients = {
-            "k_kn_N_per_m": volume * k * b.kelvin_stiffness_base_N_per_m4,
-            "eta_kn_N_s_per_m": volume * k * b.kelvin_viscosity_base_N_s_per_m4,
-            "k_mn_N_per_m": volume * k * b.maxwell_stiffness_base_N_per_m4,
-            "eta_mn_N_s_per_m": volume * k * b.maxwell_viscosity_base_N_s_per_m4,
-        }
+    coefficients = {column: volume * params[law.PARAMS.index(entry)]
+                    for column, entry in law.COEFFICIENTS.items()}
     forces = np.asarray(forces)
     return ContactRecord(
         time_s=np.asarray(time_s, dtype=float),
@@ -120,7 +113,8 @@ def _record(contact, pair, time_s, overlap_m, tangential_m, forces, hists) -> Co
         tangential_m=np.asarray(tangential_m, dtype=float),
         tangential_force_N=forces[:, 1],
         volume_m3=volume,
-        state={name: hists[:, k] for k, name in enumerate(layout.history)},
+        state={name: hists[:, k] for k, name in
+               enumerate(contact_force.history_names(contact.law, params))},
         coefficients=coefficients,
     )
 
@@ -140,10 +134,8 @@ def run_overlap_history(contact, pair: Pair, time_s, overlap_m, tangential_m=Non
     for k in range(1, len(time_s)):
         dt = time_s[k] - time_s[k - 1]
         u_dot = (overlap_m[k] - overlap_m[k - 1]) / dt
-        fn, ftx, _, _ = c.call(
-            c.hist, overlap_m[k], u_dot, dt, tangential_m[k] - tangential_m[k - 1]
-        )
-        forces.append((fn, ftx))
+        forces.append(c.call(c.hist, overlap_m[k], u_dot, dt,
+                             tangential_m[k] - tangential_m[k - 1]))
         hists.append(c.hist.copy())
     return _record(contact, pair, time_s, overlap_m, tangential_m, forces, hists)
 
@@ -183,9 +175,8 @@ def run_force_history(contact, pair: Pair, time_s, force_N, overlap0_m=0.0):
             if force_N[k] != 0.0 or c.hist[0]
             else u_prev
         )
-        fn, ftx, _, _ = c.call(c.hist, u, (u - u_prev) / dt, dt, 0.0)
         overlaps.append(u)
-        forces.append((fn, ftx))
+        forces.append(c.call(c.hist, u, (u - u_prev) / dt, dt, 0.0))
         hists.append(c.hist.copy())
     zeros = np.zeros(len(time_s))
     return _record(contact, pair, time_s, np.array(overlaps), zeros, forces, hists)

@@ -16,11 +16,31 @@ import math
 
 import numpy as np
 from numba import njit
+from pydantic import Field
 
+from ..schema import NonNegative, Positive, StrictModel
 from .tangential import cap_magnitude, rotate_into_plane
+
+NAME = "hooke"
+SUMMARY = "linear spring-dashpot with Coulomb friction, the shared pour benchmark's law"
+PASTE_LAYER = False
+
+
+class Params(StrictModel):
+    """Linear spring-dashpot + Coulomb law of the shared pour benchmark (no paste, no K scaling)."""
+
+    stiffness_N_per_m: Positive = Field(1.0e4, description="normal spring k_n")
+    restitution: float = Field(
+        0.5, gt=0.0, le=1.0, description="normal restitution e of the dashpot"
+    )
+    friction: NonNegative = Field(0.5, description="Coulomb friction coefficient μ")
+    tangential_stiffness_ratio: Positive = Field(2.0 / 7.0, description="k_t / k_n")
+
 
 HISTORY = ("state", "ft_x", "ft_y", "ft_z")
 PARAMS = ("k_n", "damping_factor", "friction", "k_t", "clip_attractive")
+SCALED_BY_K = ()  # no paste
+COEFFICIENTS: dict[str, str] = {}
 
 _STATE, _FT_X, _FT_Y, _FT_Z = 0, 1, 2, 3
 _K_N, _DAMPING, _MU, _K_T, _CLIP = 0, 1, 2, 3, 4
@@ -48,6 +68,13 @@ def pack(contact) -> np.ndarray:
     )
 
 
+def step_limits(params, volume_m3: float) -> tuple[float, float]:
+    """The normal spring, at any overlap. Its dashpot c_n = 2·sqrt(m_eff·k_n)·ζ scales with the
+    masses, which a parameter row does not know; it is not counted (the pour benchmark, the
+    law's one user, fixes its own step)."""
+    return params[_K_N], 0.0
+
+
 @njit(cache=True)
 def reach(t_i, t_j, params):
     """A Hooke contact carries no force across a gap."""
@@ -55,24 +82,25 @@ def reach(t_i, t_j, params):
 
 
 @njit(cache=True)
-def force(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz, params, hist):
+def force(c, params, hist):
     """Normal force (positive repulsive) and tangential force vector on i; see module docstring."""
+    u = c.u
     if u <= 0.0:
         for k in range(hist.shape[0]):
             hist[k] = 0.0
         return 0.0, 0.0, 0.0, 0.0
     k_n = params[_K_N]
-    c_n = 2.0 * math.sqrt(m_eff * k_n) * params[_DAMPING]
-    fn = k_n * u + c_n * u_dot
+    c_n = 2.0 * math.sqrt(c.m_eff * k_n) * params[_DAMPING]
+    fn = k_n * u + c_n * c.u_dot
     if params[_CLIP] != 0.0 and fn < 0.0:
         fn = 0.0
     hist[_STATE] = IN_CONTACT
 
-    fx, fy, fz = rotate_into_plane(hist[_FT_X], hist[_FT_Y], hist[_FT_Z], nx, ny, nz)
+    fx, fy, fz = rotate_into_plane(hist[_FT_X], hist[_FT_Y], hist[_FT_Z], c.nx, c.ny, c.nz)
     k_t = params[_K_T]
-    fx -= k_t * dsx
-    fy -= k_t * dsy
-    fz -= k_t * dsz
+    fx -= k_t * c.dsx
+    fy -= k_t * c.dsy
+    fz -= k_t * c.dsz
     fx, fy, fz = cap_magnitude(fx, fy, fz, params[_MU] * abs(fn))
     hist[_FT_X] = fx
     hist[_FT_Y] = fy

@@ -1,47 +1,56 @@
-"""The one list of contact laws, by the names ``contact.law`` takes in the config.
+"""The one list of contact laws: ``LAWS``. Adding a law is its module plus one entry here.
 
-Keywords equal module names (``pcdem_cli/laws/<name>.py``), so no mapping table is kept; modules
-are imported on first use so that importing the registry compiles nothing.
+Everything that needs to know the laws reads this list: the config schema (``contact.law``
+and one section per law), the compiled contact force (``contact_force``: a law's id in the
+kernels is its index here), the time-step choice (each law's ``step_limits``), the CLI's
+``--law`` choices. Each module is checked against the contract (``contract.check_law``) when
+this module is imported, so an incomplete law fails at once, not in a run.
+
+``register`` adds a law defined outside the package (a research variant, a test's toy law). It
+must be called before the config schema or the compiled contact force are imported: both
+read the list once, and a law registered later is refused by them with that message.
 """
 
-import importlib
 from types import ModuleType
 
-LAW_NAMES = ("burger", "kelvin_voigt", "hooke")
+from . import burger, hooke, kelvin_voigt
+from .contract import ContractError, check_law
 
-REQUIRED = ("HISTORY", "PARAMS", "pack", "reach", "force")
+#: the registry: the laws pcdem knows, by ``contact.law`` name
+LAWS: tuple[ModuleType, ...] = (burger, kelvin_voigt, hooke)
+
+
+def _check_all(laws) -> None:
+    for law in laws:
+        check_law(law)
+    names = [law.NAME for law in laws]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise ContractError(f"contact law names registered twice: {', '.join(twice)}")
+
+
+_check_all(LAWS)
+
+
+def register(module: ModuleType) -> None:
+    """Add a law module to the registry (checked first); see the module docstring."""
+    global LAWS
+    _check_all((*LAWS, module))
+    LAWS = (*LAWS, module)
+
+
+def names() -> tuple[str, ...]:
+    return tuple(law.NAME for law in LAWS)
+
+
+def paste_law_names() -> tuple[str, ...]:
+    """The laws that model the paste layer: those a specimen run can use."""
+    return tuple(law.NAME for law in LAWS if law.PASTE_LAYER)
 
 
 def get_law(name: str) -> ModuleType:
     """The law module registered under ``name`` (a ``ContactConfig.law`` value)."""
-    if name not in LAW_NAMES:
-        raise KeyError(f"unknown contact law {name!r}; known: {', '.join(LAW_NAMES)}")
-    return importlib.import_module(f"{__package__}.{name}")
-
-
-class Layout:
-    """What the engine needs to run one contact configuration: the law module, its packed row,
-    the packed effect row and the names of all history slots (law slots first, then effects).
-
-    The engine keeps one history row per contact of ``len(history)`` floats and calls
-    ``law.force(..., law_params, row[:n_law])`` then
-    ``apply_effects(..., fn, ftx, fty, ftz, effect_params, row[n_law:])``.
-    """
-
-    def __init__(self, contact):
-        from .effects import chain
-
-        self.law = get_law(contact.law)
-        self.law_params = self.law.pack(contact)
-        self.effect_params = chain.pack_effects(contact.effects)
-        self.n_law = len(self.law.HISTORY)
-        self.history = self.law.HISTORY + chain.history_names()
-        self.apply_effects = chain.apply_effects
-
-    def reach(self, t_i: float, t_j: float) -> float:
-        from .effects import chain
-
-        return max(
-            self.law.reach(t_i, t_j, self.law_params),
-            chain.reach(t_i, t_j, self.effect_params),
-        )
+    for law in LAWS:
+        if law.NAME == name:
+            return law
+    raise KeyError(f"unknown contact law {name!r}; known: {', '.join(names())}")

@@ -13,10 +13,11 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from pcdem_cli.config.contact import ContactConfig, HookeParams
-from pcdem_cli.engine import contact, state, walls
-from pcdem_cli.engine.simulation import Simulation
-from pcdem_cli.engine.threads import threading_layer
+from ..config.contact import ContactConfig
+from ..engine import state, walls
+from ..engine.simulation import Simulation
+from ..jit import threading_layer
+from ..laws import hooke, registry
 
 DIAMETER = 0.008  # m, particle diameter d
 DENSITY = 2640.0  # kg/m^3
@@ -69,7 +70,7 @@ def initial_positions(variant: Variant) -> np.ndarray:
 
 
 def hooke_contact() -> ContactConfig:
-    return ContactConfig(law="hooke", hooke=HookeParams(
+    return ContactConfig(law="hooke", hooke=hooke.Params(
         stiffness_N_per_m=STIFFNESS, restitution=RESTITUTION, friction=FRICTION,
         tangential_stiffness_ratio=TANGENTIAL_RATIO))
 
@@ -81,7 +82,7 @@ def build(variant: Variant, law: str = "hooke", params=None) -> Simulation:
              walls.cylinder((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), variant.cylinder_diameter / 2,
                             WALL_HEIGHT)]
     if params is None:
-        params = contact.law_module(law).pack(hooke_contact())
+        params = registry.get_law(law).pack(hooke_contact())
     return Simulation(particles, mould, law=law, params=params, dt=DT,
                       skin=SKIN_FRACTION * DIAMETER, gravity=GRAVITY)
 

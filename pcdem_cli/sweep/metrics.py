@@ -1,6 +1,6 @@
 """The figures of a specimen's ``summary.json`` that a sweep can tabulate, by name."""
 
-from ..protocols.specimen.run import STRAINS
+from ..measure.plate_record import REPORTED_STRAINS
 
 #: metric name -> key path into summary.json
 METRICS: dict[str, tuple[str, ...]] = {
@@ -10,7 +10,7 @@ METRICS: dict[str, tuple[str, ...]] = {
     "final_porosity": ("final_porosity",),
     "max_stress_MPa": ("max_stress_MPa",),
     "final_strain": ("final_strain",),
-    **{f"stress_at_strain.{e:.2f}": ("stress_at_strain", f"{e:.2f}") for e in STRAINS},
+    **{f"stress_at_strain.{e:.2f}": ("stress_at_strain", f"{e:.2f}") for e in REPORTED_STRAINS},
     "inertial_number_max": ("quasi_static", "inertial_number_max"),
     "kinetic_to_work_max": ("quasi_static", "kinetic_to_work_max"),
     "steps": ("numerics", "steps"),

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.tables import markdown, write_csv
+from ..io.tables import markdown, write_csv
 from ..protocols.specimen.ensemble import specimen_dir
 from .execute import DONE, read_error, specimen_status
 from .metrics import metric_value

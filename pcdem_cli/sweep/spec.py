@@ -21,7 +21,7 @@ from typing import Any, Literal
 import numpy as np
 from pydantic import Field, field_validator, model_validator
 
-from ..config.types import PositiveInt, StrictModel
+from ..schema import PositiveInt, StrictModel
 from .metrics import DEFAULT_METRICS, METRICS
 
 BASE_AXIS = "base"  # the axis over whole mix files

@@ -13,10 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.press_curve import StressStrain
 from ..config.mix import MixConfig
-from ..diagnose.compaction import with_effects
+from ..config.overrides import with_effects
 from ..errors import UserError
+from ..measure.press_curve import StressStrain
 from ..protocols.specimen.curves import specimen_curves
 from ..units import MPA
 

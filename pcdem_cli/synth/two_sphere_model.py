@@ -19,7 +19,7 @@ from ..config.contact import ContactConfig
 from ..errors import UserError
 from ..io.two_sphere_csv import TwoSphereCurve, TwoSphereData
 from ..laws import burger
-from ..laws.effects import chain
+from ..laws.effects import registry as effect_registry
 
 
 @dataclass(frozen=True)
@@ -36,13 +36,13 @@ class ModelRecipe:
 
 
 def packed_effects(effects: dict) -> np.ndarray:
-    """The chain row of ``{name: fields}``; unknown names or fields are user errors."""
+    """The effects row of ``{name: fields}``; unknown names or fields are user errors."""
     try:
         contact = ContactConfig(effects=effects)
     except ValidationError as err:
         raise UserError([f"--effect: {e['msg'].removeprefix('Value error, ')}"
                          for e in err.errors()]) from None
-    return chain.pack_effects(contact.effects)
+    return effect_registry.pack_effects(contact.effects)
 
 
 def make_model_data(recipe: ModelRecipe, histories: TwoSphereData,
@@ -72,10 +72,10 @@ def parse_effects(items: list[str]) -> dict:
             number = None
         if not sep or number is None:
             raise UserError(f"--effect {item!r}: expected NAME=VALUE or NAME.FIELD=VALUE with a "
-                            f"number; effects: {', '.join(chain.effect_names())}")
-        if name not in chain.effect_names():
+                            f"number; effects: {', '.join(effect_registry.effect_names())}")
+        if name not in effect_registry.effect_names():
             raise UserError(f"--effect {item!r}: unknown effect {name!r}; known: "
-                            f"{', '.join(chain.effect_names())}")
-        fields = chain.get_effect(name).Params.model_fields
+                            f"{', '.join(effect_registry.effect_names())}")
+        fields = effect_registry.get_effect(name).Params.model_fields
         out.setdefault(name, {})[fld or next(iter(fields))] = number
     return out

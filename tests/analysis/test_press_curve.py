@@ -5,15 +5,15 @@ import pytest
 
 from pcdem_cli.analysis.compaction_plot import plot_compaction
 from pcdem_cli.analysis.envelope import ensemble
-from pcdem_cli.analysis.press_curve import (
+from pcdem_cli.errors import UserError
+from pcdem_cli.io.compaction_csv import read_measured
+from pcdem_cli.measure.press_curve import (
     PressTest,
     StressStrain,
     process_press_log,
     stress_at_strain,
     stress_increments,
 )
-from pcdem_cli.errors import UserError
-from pcdem_cli.io.compaction_csv import read_measured
 
 TEST = PressTest()
 AREA = np.pi * 0.1**2 / 4  # the mould's section, not the Ø95 mm plate

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from pcdem_cli.analysis.press_curve import StressStrain, strain_at_stress
+from pcdem_cli.measure.press_curve import StressStrain, strain_at_stress
 
 
 def test_interpolates_between_the_samples_around_the_first_crossing():

@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from pcdem_cli.analysis.press_curve import StressStrain
 from pcdem_cli.diagnose import compaction_map as cmap
+from pcdem_cli.measure.press_curve import StressStrain
 
 STRAIN = np.linspace(0.0, 0.15, 151)
 

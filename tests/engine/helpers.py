@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from pcdem_cli.config.contact import ContactConfig, HookeParams
+from pcdem_cli.config.contact import ContactConfig
 from pcdem_cli.engine import state
 from pcdem_cli.engine.simulation import Simulation
 from pcdem_cli.laws import hooke
@@ -15,7 +15,7 @@ CLIP = 4  # index of the "clip attractive normal force" switch in the Hooke row
 
 
 def hooke_params(restitution=0.5, friction=0.5, ratio=2.0 / 7.0, clip=True):
-    row = hooke.pack(ContactConfig(law="hooke", hooke=HookeParams(
+    row = hooke.pack(ContactConfig(law="hooke", hooke=hooke.Params(
         stiffness_N_per_m=STIFFNESS, restitution=restitution, friction=friction,
         tangential_stiffness_ratio=ratio)))
     row[CLIP] = 1.0 if clip else 0.0

@@ -5,8 +5,9 @@ import math
 
 import pytest
 
-from pcdem_cli.config.contact import ContactConfig, HookeParams
-from pcdem_cli.engine import contact, walls
+from pcdem_cli.config.contact import ContactConfig
+from pcdem_cli.engine import walls
+from pcdem_cli.laws import contact_force
 from pcdem_cli.laws import hooke
 from tests.engine.helpers import RADIUS, simulation
 
@@ -15,9 +16,9 @@ OVERLAP = 1e-4  # m
 
 
 def params(effects=None):
-    cfg = ContactConfig(law="hooke", hooke=HookeParams(stiffness_N_per_m=1e4),
+    cfg = ContactConfig(law="hooke", hooke=hooke.Params(stiffness_N_per_m=1e4),
                         effects=effects or {})
-    return contact.packed_params(cfg)
+    return contact_force.packed_params(cfg)
 
 
 CAPILLARY = {"capillary": {"surface_tension_N_per_m": GAMMA}}
@@ -26,7 +27,7 @@ CAPILLARY = {"capillary": {"surface_tension_N_per_m": GAMMA}}
 def test_without_effects_the_row_and_history_are_the_laws():
     row = params()
     assert row.size == len(hooke.PARAMS)
-    assert contact.history_width("hooke", row) == len(hooke.HISTORY)
+    assert contact_force.history_width("hooke", row) == len(hooke.HISTORY)
     on = params(CAPILLARY)
     assert on.size > row.size and on[len(hooke.PARAMS)] == 1.0
 

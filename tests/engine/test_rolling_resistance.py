@@ -7,8 +7,9 @@ import numba
 import numpy as np
 import pytest
 
-from pcdem_cli.config.contact import ContactConfig, HookeParams
-from pcdem_cli.engine import contact, walls
+from pcdem_cli.config.contact import ContactConfig
+from pcdem_cli.engine import walls
+from pcdem_cli.laws import contact_force
 from pcdem_cli.laws import hooke
 
 from .helpers import MASS, RADIUS, STIFFNESS, contact_time, simulation
@@ -23,10 +24,10 @@ N_LAW = len(hooke.HISTORY)
 def params(mu_r=MU_R, friction=0.5, effects=True):
     rolling = {"rolling_resistance": {"coefficient": mu_r,
                                       "tangential_stiffness_N_per_m": RATIO * STIFFNESS}}
-    cfg = ContactConfig(law="hooke", hooke=HookeParams(
+    cfg = ContactConfig(law="hooke", hooke=hooke.Params(
         stiffness_N_per_m=STIFFNESS, restitution=0.5, friction=friction,
         tangential_stiffness_ratio=RATIO), effects=rolling if effects else {})
-    return contact.packed_params(cfg)
+    return contact_force.packed_params(cfg)
 
 
 FLOOR = walls.plane((0.0, 0.0, 0.0), (0.0, 0.0, 1.0))

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numba
 
-from pcdem_cli.engine import jit
+from pcdem_cli.jit import cache_guard as jit
 
 PACKAGE = Path(os.path.abspath(jit.__file__)).parent.parent  # as Numba names its folders
 

@@ -6,7 +6,7 @@ import numba
 import numpy as np
 import pytest
 
-from pcdem_cli.engine import threads
+from pcdem_cli.jit import threads
 from pcdem_cli.engine.forces import largest_overlap_fraction
 
 

@@ -6,12 +6,18 @@ import pytest
 
 from pcdem_cli.config.contact import ContactConfig
 from pcdem_cli.laws import burger
-from pcdem_cli.laws.burger import Phase
+from pcdem_cli.laws.contract import contact
+from pcdem_cli.laws.burger import CORE, LOAD, STRICTION, TENSION, UNLOAD
 from pcdem_cli.laws.driver import Pair, linear_ramps, run_force_history, run_overlap_history
 
 PAIR = Pair(4e-3, 0.3e-3, 4e-3, 0.3e-3)
 U_CMAX = 0.6e-3
 SPEED = 20e-3 / 60.0  # the press speed, 20 mm/min
+
+
+def kin(*a):
+    """The contract's Contact from the old positional arguments (u .. m_eff, ds, n)."""
+    return contact(*a[:9], ds=a[9:12], n=a[12:15])
 
 
 def _run(points, dt=1e-3, **burger_params):
@@ -40,18 +46,18 @@ def _max_jump_ratio(rec):
 def test_full_cycle_visits_every_paste_phase_without_force_jumps():
     _, rec = _cycle(0.4e-3, -0.4e-3, alpha=0.3, psi=0.2, beta=0.8 * 1.5)
     phases = set(rec.state["state"])
-    assert {Phase.LOAD, Phase.UNLOAD, Phase.TENSION, Phase.STRICTION} <= phases
+    assert {LOAD, UNLOAD, TENSION, STRICTION} <= phases
     assert _max_jump_ratio(rec) < 1.5
 
 
 def test_unloading_line_reaches_the_axis_at_one_minus_alpha_umax():
     _, rec = _cycle(0.4e-3, 0.0, alpha=0.3)
     u, f, s = rec.overlap_m, rec.force_N, rec.state["state"]
-    unload = s == Phase.UNLOAD
+    unload = s == UNLOAD
     b = np.argmax(u)
     slope = f[b] / (0.3 * u[b])
     assert f[unload] == pytest.approx(slope * (u[unload] - 0.7 * u[b]), rel=1e-9, abs=1e-15)
-    first_tension = np.argmax(s == Phase.TENSION)
+    first_tension = np.argmax(s == TENSION)
     assert rec.state["u_b"][first_tension] == pytest.approx(0.7 * u[b], rel=1e-12)
 
 
@@ -60,8 +66,12 @@ def test_alpha_zero_printed_line_drops_the_force_at_once():
     retreating step the force leaves the loading branch and the tensile element starts from
     zero at u_max (vertical BC)."""
     down = 0.4e-3 / SPEED
-    _, rec = _run([(0.0, 0.0), (down, 0.4e-3), (down + 0.1e-3 / SPEED, 0.3e-3)], 1e-3,
-                  alpha=0.0, elastic_recovery=False)
+    _, rec = _run(
+        [(0.0, 0.0), (down, 0.4e-3), (down + 0.1e-3 / SPEED, 0.3e-3)],
+        1e-3,
+        alpha=0.0,
+        elastic_recovery=False,
+    )
     b = np.argmax(rec.overlap_m)
     assert rec.force_N[b] > 0 and rec.force_N[b + 1] < 0
     step_force = burger.pack(ContactConfig())[burger.B_KM]  # bounded by k_m·Δu of one step
@@ -76,12 +86,13 @@ def test_alpha_zero_elastic_recovery_unloads_along_the_maxwell_spring():
     u, f, s = rec.overlap_m, rec.force_N, rec.state["state"]
     b = np.argmax(u)
     k_m = burger.pack(ContactConfig())[burger.B_KM] * burger.paste_overlap_volume(
-        u[b], PAIR.core_radius_i_m, PAIR.paste_i_m, PAIR.core_radius_j_m, PAIR.paste_j_m, False)
+        u[b], PAIR.core_radius_i_m, PAIR.paste_i_m, PAIR.core_radius_j_m, PAIR.paste_j_m, False
+    )
     u_c = u[b] - f[b] / k_m
-    unload = s == Phase.UNLOAD
+    unload = s == UNLOAD
     assert unload.sum() > 3
     assert f[unload] == pytest.approx(k_m * (u[unload] - u_c), rel=1e-9, abs=1e-15)
-    first_tension = np.argmax(s == Phase.TENSION)
+    first_tension = np.argmax(s == TENSION)
     assert rec.state["u_b"][first_tension] == pytest.approx(u_c, rel=1e-12)
     assert f[b + 1] == pytest.approx(f[b] - k_m * (u[b] - u[b + 1]), rel=1e-9)
 
@@ -92,9 +103,9 @@ def test_tension_peak_is_psi_fc_max_then_striction_to_u_beta_then_broken():
         [(0.0, 0.0), (1.2, 0.4e-3), (1.3, -0.6e-3)], 1e-4, alpha=0.0, psi=0.5, beta=1.333
     )
     s, f, u = rec.state["state"], rec.force_N, rec.overlap_m
-    f_c_max = f[s == Phase.LOAD].max()
+    f_c_max = f[s == LOAD].max()
     assert f.min() == pytest.approx(-0.5 * f_c_max, rel=1e-12)
-    stri = s == Phase.STRICTION
+    stri = s == STRICTION
     u_b = rec.state["u_b"][stri][0]
     u_beta = u_b * (0.8 - 1.333) / 0.8
     assert u_beta < 0.0  # β > 0.8: the meniscus survives into the gap
@@ -110,8 +121,8 @@ def test_tension_peak_is_psi_fc_max_then_striction_to_u_beta_then_broken():
 def test_reloading_climbs_the_unloading_line_and_resumes_the_element():
     _, rec = _run([(0, 0), (1.2, 0.4e-3), (1.5, 0.3e-3), (1.8, 0.4e-3), (2.4, 0.5e-3)], alpha=0.5)
     s = rec.state["state"]
-    assert Phase.UNLOAD in set(s)
-    assert s[-1] == Phase.LOAD
+    assert UNLOAD in set(s)
+    assert s[-1] == LOAD
     assert _max_jump_ratio(rec) < 1.5
     # Back at u_max the force is the one the element had there (no jump, no lost force).
     b = np.argmax(rec.overlap_m[: len(s) // 2])
@@ -122,13 +133,13 @@ def test_reloading_climbs_the_unloading_line_and_resumes_the_element():
 def test_cores_eq17_elastic_and_back_onto_the_paste_unloading():
     cfg, rec = _run([(0, 0), (2.0, 0.62e-3), (2.1, 0.5e-3)], 1e-4, alpha=0.3)
     s, f, u = rec.state["state"], rec.force_N, rec.overlap_m
-    core = s == Phase.CORE
+    core = s == CORE
     assert core.any()
     f_core = rec.state["f_core"][core][0]
     k_in = cfg.core.stiffness_N_per_m
     assert f[core] == pytest.approx(f_core + k_in * (u[core] - U_CMAX), rel=1e-12)
     after = np.flatnonzero(~core & (np.arange(len(s)) > np.flatnonzero(core)[-1]))[0]
-    assert s[after] == Phase.UNLOAD and rec.state["u_max"][after] == pytest.approx(U_CMAX)
+    assert s[after] == UNLOAD and rec.state["u_max"][after] == pytest.approx(U_CMAX)
     assert f[after] <= f_core
 
 
@@ -176,6 +187,6 @@ def test_py_func_matches_compiled():
     h2 = np.zeros(len(burger.HISTORY))
     for u in us:
         args = (u, 0.0, 1e-2, 4e-3, 3e-4, 4e-3, 3e-4, False, 1e-3, 1e-7, 0, 0, 0, 0, 1.0)
-        a = burger.force(*args, params, h1)
-        b = burger.force.py_func(*args, params, h2)
+        a = burger.force(kin(*args), params, h1)
+        b = burger.force.py_func(kin(*args), params, h2)
         assert a == pytest.approx(b, rel=1e-12, abs=1e-300)

@@ -10,13 +10,25 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
-from pcdem_cli.laws.burgers_step import burgers_step, burgers_step_for_force
+from pcdem_cli.laws.burgers_step import burgers_step
 
 VOLUME_TIMES_K = 1.0e-9 * 1000.0
 K_M, ETA_M = 7.60e7 * VOLUME_TIMES_K, 6.18e7 * VOLUME_TIMES_K
 K_K, ETA_K = 5.23e6 * VOLUME_TIMES_K, 1.43e6 * VOLUME_TIMES_K
 COEFFS = (K_M, ETA_M, K_K, ETA_K)
 DURATION = 2.0
+
+
+def burgers_step_for_force(f_new, dt, f_prev, f_kelvin, k_m, eta_m, k_k, eta_k):
+    """The inverse of ``burgers_step``: the overlap increment that brings the force to
+    ``f_new``, and the Kelvin spring's force then (creep under an imposed force)."""
+    kelvin_flow = dt / (eta_k * (1.0 + k_k * dt / (2.0 * eta_k)))
+    flow = 0.5 * kelvin_flow + dt / (2.0 * eta_m)
+    a = flow + 1.0 / k_m
+    d = flow - 1.0 / k_m
+    du = a * f_new + d * f_prev - kelvin_flow * f_kelvin
+    du_k = kelvin_flow * (0.5 * (f_prev + f_new) - f_kelvin)
+    return du, f_kelvin + k_k * du_k
 
 
 def creep_analytic(force, t):

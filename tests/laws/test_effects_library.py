@@ -9,10 +9,12 @@ import numpy as np
 import pytest
 
 from pcdem_cli.config.contact import ContactConfig
+from pcdem_cli.laws.contract import contact
 from pcdem_cli.laws.effects import (
     capillary,
     chain,
     paste_yield,
+    registry,
     rolling_resistance,
     shear_thinning,
     wall_adhesion,
@@ -22,13 +24,13 @@ from pcdem_cli.laws.geometry import paste_overlap_volume
 R, T = 5e-3, 1e-3  # core radius, paste thickness (m)
 U = 1.5e-3  # layer overlap (m)
 NO_SPIN = (0.0, 0.0, 0.0)  # relative angular velocity, or torque so far
+ZERO = (0.0,) * 7  # the forces and torque of a law that gives none
 
 
 def added(effect, params, u=U, u_dot=1e-3, wall=False):
     """Normal force the effect adds to a law force of zero."""
-    fn, *_ = effect.apply(u, u_dot, 1e-4, R, T, R, T, wall, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0,
-                          *NO_SPIN, 0.0, 0.0, 0.0, 0.0, *NO_SPIN, np.array(params, dtype=float),
-                          np.zeros(0))
+    c = contact(u, u_dot, 1e-4, R, T, R, T, wall)
+    fn, *_ = effect.apply(c, ZERO, np.array(params, dtype=float), np.zeros(0))
     return fn
 
 
@@ -38,8 +40,7 @@ def _yield_path(speeds, dt=1e-4, params=(2e5, 1e-5), u=U):
     row = np.array(params)
     out = []
     for u_dot in speeds:
-        fn, *_ = paste_yield.apply(u, u_dot, dt, R, T, R, T, False, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                                   1.0, *NO_SPIN, 0.0, 0.0, 0.0, 0.0, *NO_SPIN, row, hist)
+        fn, *_ = paste_yield.apply(contact(u, u_dot, dt, R, T, R, T), ZERO, row, hist)
         out.append(fn)
     return np.array(out), hist
 
@@ -66,8 +67,7 @@ def test_paste_yield_reverses_over_two_delta_and_resets_when_apart():
     assert f[199 + 100] == pytest.approx(0.0, abs=1e-9 * limit)
     assert f[199 + 200] == pytest.approx(-limit, rel=1e-9)
     assert np.all(np.diff(f[200:400]) < 0)
-    out = paste_yield.apply(-1e-4, speed, dt, R, T, R, T, False, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                            1.0, *NO_SPIN, 0.0, 0.0, 0.0, 0.0, *NO_SPIN, np.array([2e5, 1e-5]),
+    out = paste_yield.apply(contact(-1e-4, speed, dt, R, T, R, T), ZERO, np.array([2e5, 1e-5]),
                             hist)
     assert out[0] == 0.0 and hist[0] == 0.0  # layers apart: no bridge, nothing stored
 
@@ -97,7 +97,7 @@ def test_capillary_adhesion_is_the_derjaguin_value_whatever_the_motion():
 
 
 def test_every_effect_declares_its_signature_and_where_it_applies():
-    for effect in chain.EFFECTS:
+    for effect in registry.EFFECTS:
         assert set(effect.SIGNATURE) == {"rate", "phase", "range", "mix"}, effect.NAME
         assert set(effect.APPLIES_TO) <= {"two_sphere", "specimen"} and effect.APPLIES_TO
         assert len(effect.pack(effect.Params.model_validate(
@@ -113,9 +113,9 @@ def _slide(params, steps, ds, wall=True, normal=(0.0, 0.0, 1.0)):
     hist = np.zeros(3)
     out = None
     for _ in range(steps):
-        out = wall_adhesion.apply(U, 0.0, 1e-4, R, T, 0.0 if wall else R, 0.0 if wall else T,
-                                  wall, 1.0, *ds, *normal, *NO_SPIN, 0.0, 0.0, 0.0, 0.0,
-                                  *NO_SPIN, np.array(params), hist)
+        c = contact(U, 0.0, 1e-4, R, T, 0.0 if wall else R, 0.0 if wall else T, wall, ds=ds,
+                    n=normal)
+        out = wall_adhesion.apply(c, ZERO, np.array(params), hist)
     return out, hist
 
 
@@ -152,15 +152,15 @@ def test_every_effect_states_what_it_adds_to_the_stable_step():
               "shear_thinning": (0.0, 0.5 * 1e9 * volume / 1e-3), "capillary": (0.0, 0.0),
               "wall_adhesion": (3e9 * volume / 1e-5, 0.0),
               "rolling_resistance": (2.5 * 2e3, 0.0)}
-    assert set(expected) == set(chain.effect_names())
+    assert set(expected) == set(registry.effect_names())
     total = [0.0, 0.0]
     for name, fields in expected.items():
-        params = chain.get_effect(name).Params.model_validate(fields)
-        got = chain.get_effect(name).step_limits(params, volume)
+        params = registry.get_effect(name).Params.model_validate(fields)
+        got = registry.get_effect(name).step_limits(params, volume)
         assert got == pytest.approx(values[name], rel=1e-12), name
         total = [total[0] + got[0], total[1] + got[1]]
-    enabled = {n: chain.get_effect(n).Params.model_validate(f) for n, f in expected.items()}
-    assert chain.step_limits(enabled, volume) == pytest.approx(tuple(total), rel=1e-12)
+    enabled = {n: registry.get_effect(n).Params.model_validate(f) for n, f in expected.items()}
+    assert registry.step_limits(enabled, volume) == pytest.approx(tuple(total), rel=1e-12)
 
 
 # Rolling resistance: two equal spheres of outer radius R + T pressed with F_n, i rolling on j.
@@ -177,8 +177,8 @@ def roll(spin, steps, dt=1e-3, normal=(0.0, 0.0, 1.0), hist=None, wall=False,
     row = np.array(params, dtype=float)
     out = []
     for _ in range(steps):
-        f = rolling_resistance.apply(U, 0.0, dt, R, T, R, T, wall, 1.0, 0.0, 0.0, 0.0, *normal,
-                                     *spin, fn, 0.3, 0.0, 0.0, *NO_SPIN, row, hist)
+        c = contact(U, 0.0, dt, R, T, R, T, wall, n=normal, w=spin)
+        f = rolling_resistance.apply(c, (fn, 0.3, 0.0, 0.0, *NO_SPIN), row, hist)
         assert f[:4] == (fn, 0.3, 0.0, 0.0)  # the forces pass through untouched
         out.append(f[4:])
     return np.array(out)
@@ -229,14 +229,13 @@ def test_zero_rolling_coefficient_gives_no_torque():
     np.testing.assert_array_equal(roll((1.0, 2.0, 0.0), 50, params=(0.0, K_T, 1.0)), 0.0)
 
 
-def test_the_chain_returns_the_rolling_torque_and_its_forces_only_view_drops_it():
+def test_the_chain_returns_the_rolling_torque():
     cfg = ContactConfig(law="hooke", effects={"rolling_resistance": {
         "coefficient": MU_R, "tangential_stiffness_N_per_m": K_T}})
-    row = chain.pack_effects(cfg.effects)
-    hist = np.zeros(len(chain.history_names()))
-    geo = (U, 0.0, 1e-3, R, T, R, T, False, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
-    out = chain.apply_effects_with_torque(*geo, 0.0, 0.5, 0.0, F_N, 0.0, 0.0, 0.0, row, hist)
+    row = registry.pack_effects(cfg.effects)
+    hist = np.zeros(len(registry.history_names()))
+    c = contact(U, 0.0, 1e-3, R, T, R, T, w=(0.0, 0.5, 0.0))
+    out = chain.apply_effects(c, (F_N, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), row, hist)
     assert out == pytest.approx((F_N, 0.0, 0.0, 0.0, 0.0, -K_R * 0.5e-3, 0.0), rel=1e-12)
-    assert chain.apply_effects(*geo, F_N, 0.0, 0.0, 0.0, row, hist) == (F_N, 0.0, 0.0, 0.0)
-    assert chain.history_names()[-3:] == tuple(f"rolling_resistance.{s}" for s in
-                                               rolling_resistance.HISTORY)
+    assert registry.history_names()[-3:] == tuple(f"rolling_resistance.{s}" for s in
+                                                  rolling_resistance.HISTORY)

@@ -6,12 +6,18 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from pcdem_cli.config.contact import ContactConfig, HookeParams
+from pcdem_cli.config.contact import ContactConfig
 from pcdem_cli.laws import hooke
+from pcdem_cli.laws.contract import contact
 
 MASS = 2640.0 * 4.0 / 3.0 * math.pi * 0.004**3  # 8 mm benchmark sphere (kg)
 M_EFF = MASS / 2.0
 NORMAL = (1.0, 0.0, 0.0)
+
+
+def kin(*a):
+    """The contract's Contact from the old positional arguments (u .. m_eff, ds, n)."""
+    return contact(*a[:9], ds=a[9:12], n=a[12:15])
 
 
 def _collide(params, v0=0.5, steps_per_contact=20000):
@@ -26,7 +32,9 @@ def _collide(params, v0=0.5, steps_per_contact=20000):
         if u <= 0.0 and v < 0.0:
             return -v / v0
         fn = hooke.force(
-            u, v, dt, 0.004, 0.0, 0.004, 0.0, False, M_EFF, 0.0, 0.0, 0.0, *NORMAL, params, hist
+            kin(u, v, dt, 0.004, 0.0, 0.004, 0.0, False, M_EFF, 0.0, 0.0, 0.0, *NORMAL),
+            params,
+            hist,
         )[0]
         v -= fn / M_EFF * dt
     raise AssertionError("the spheres never separated")
@@ -34,7 +42,7 @@ def _collide(params, v0=0.5, steps_per_contact=20000):
 
 @pytest.mark.parametrize("e", [0.2, 0.5, 0.9])
 def test_unclipped_restitution_matches_damped_oscillator(e):
-    params = hooke.pack(ContactConfig(law="hooke", hooke=HookeParams(restitution=e)))
+    params = hooke.pack(ContactConfig(law="hooke", hooke=hooke.Params(restitution=e)))
     params[hooke.PARAMS.index("clip_attractive")] = 0.0
     zeta = hooke.damping_factor(e)
     analytic = math.exp(-math.pi * zeta / math.sqrt(1.0 - zeta**2))
@@ -78,11 +86,11 @@ def test_normal_force_never_attractive_and_gap_forgets():
     params = hooke.pack(ContactConfig(law="hooke"))
     hist = np.zeros(len(hooke.HISTORY))
     fn = hooke.force(
-        1e-5, -10.0, 1e-5, 0.004, 0, 0.004, 0, False, M_EFF, 0, 0, 0, *NORMAL, params, hist
+        kin(1e-5, -10.0, 1e-5, 0.004, 0, 0.004, 0, False, M_EFF, 0, 0, 0, *NORMAL), params, hist
     )[0]
     assert fn == 0.0 and hist[0] == 1.0
     out = hooke.force(
-        -1e-6, 0.0, 1e-5, 0.004, 0, 0.004, 0, False, M_EFF, 0, 0, 0, *NORMAL, params, hist
+        kin(-1e-6, 0.0, 1e-5, 0.004, 0, 0.004, 0, False, M_EFF, 0, 0, 0, *NORMAL), params, hist
     )
     assert out == (0.0, 0.0, 0.0, 0.0) and not hist.any()
     assert hooke.reach(0.0, 0.0, params) == 0.0
@@ -98,7 +106,9 @@ def test_block_on_plane_stick_then_slip():
     ds = 1e-7
     for step in range(1, 200):
         fn, fx, fy, fz = hooke.force(
-            u, 0.0, 1e-5, 0.004, 0, 0.004, 0, True, MASS, 0.0, ds, 0.0, 0.0, 0.0, 1.0, params, hist
+            kin(u, 0.0, 1e-5, 0.004, 0, 0.004, 0, True, MASS, 0.0, ds, 0.0, 0.0, 0.0, 1.0),
+            params,
+            hist,
         )
         assert fn == pytest.approx(k_n * u)
         assert fy == pytest.approx(-min(k_t * ds * step, mu * k_n * u), rel=1e-12)
@@ -106,7 +116,9 @@ def test_block_on_plane_stick_then_slip():
     # Reversing the slip unloads the spring elastically from the Coulomb limit.
     fy_before = fy
     _, _, fy, _ = hooke.force(
-        u, 0.0, 1e-5, 0.004, 0, 0.004, 0, True, MASS, 0.0, -ds, 0.0, 0.0, 0.0, 1.0, params, hist
+        kin(u, 0.0, 1e-5, 0.004, 0, 0.004, 0, True, MASS, 0.0, -ds, 0.0, 0.0, 0.0, 1.0),
+        params,
+        hist,
     )
     assert fy == pytest.approx(fy_before + k_t * ds)
 
@@ -115,21 +127,7 @@ def test_tangential_spring_follows_a_rotating_normal():
     params = hooke.pack(ContactConfig(law="hooke"))
     hist = np.zeros(len(hooke.HISTORY))
     hooke.force(
-        1e-4,
-        0.0,
-        1e-5,
-        0.004,
-        0,
-        0.004,
-        0,
-        False,
-        M_EFF,
-        0.0,
-        1e-7,
-        0.0,
-        1.0,
-        0.0,
-        0.0,
+        kin(1e-4, 0.0, 1e-5, 0.004, 0, 0.004, 0, False, M_EFF, 0.0, 1e-7, 0.0, 1.0, 0.0, 0.0),
         params,
         hist,
     )
@@ -138,7 +136,7 @@ def test_tangential_spring_follows_a_rotating_normal():
     a = math.radians(30.0)
     n = (math.cos(a), math.sin(a), 0.0)
     _, fx, fy, fz = hooke.force(
-        1e-4, 0.0, 1e-5, 0.004, 0, 0.004, 0, False, M_EFF, 0.0, 0.0, 0.0, *n, params, hist
+        kin(1e-4, 0.0, 1e-5, 0.004, 0, 0.004, 0, False, M_EFF, 0.0, 0.0, 0.0, *n), params, hist
     )
     assert fx * n[0] + fy * n[1] + fz * n[2] == pytest.approx(0.0, abs=1e-15)
     assert math.hypot(fx, fy, fz) == pytest.approx(magnitude, rel=1e-12)
@@ -147,6 +145,6 @@ def test_tangential_spring_follows_a_rotating_normal():
 def test_py_func_agrees_with_compiled():
     params = hooke.pack(ContactConfig(law="hooke"))
     args = (2e-5, 0.3, 1e-5, 0.004, 0.0, 0.004, 0.0, False, M_EFF, 1e-7, 0.0, 0.0, 0.0, 0.0, 1.0)
-    a = hooke.force(*args, params, np.zeros(4))
-    b = hooke.force.py_func(*args, params, np.zeros(4))
+    a = hooke.force(kin(*args), params, np.zeros(4))
+    b = hooke.force.py_func(kin(*args), params, np.zeros(4))
     assert a == pytest.approx(b, rel=1e-14)

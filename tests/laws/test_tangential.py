@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from pcdem_cli.config.contact import ContactConfig
-from pcdem_cli.laws import burger, effects
-from pcdem_cli.laws.effects import chain
-from pcdem_cli.laws.registry import Layout
+from pcdem_cli.laws import burger, contact_force, effects, hooke
+from pcdem_cli.laws.contract import contact
+from pcdem_cli.laws.effects import chain, registry
 from pcdem_cli.laws.tangential import bingham_hooke, cap_magnitude
 
 K_T, ETA_T, F_Y = 50.0, 2.0, 0.01  # N/m, N·s/m, N
@@ -52,59 +52,42 @@ def test_burger_tangential_uses_eqs_19_20_and_core_friction():
     geo = (4e-3, 3e-4, 4e-3, 3e-4, False, 1e-3)
     # Into the cores, then a large slide: the cap is α_fric,i·|F_n|.
     for u in np.linspace(1e-6, 0.61e-3, 200):
-        fn, fx, _, _ = burger.force(u, 0.0, 1e-2, *geo, 0.0, 0.0, 0.0, 0, 0, 1.0, params, hist)
-    fn, fx, _, _ = burger.force(0.61e-3, 0.0, 1e-2, *geo, 1e-2, 0.0, 0.0, 0, 0, 1.0, params, hist)
-    assert hist[0] == burger.Phase.CORE
+        fn, fx, _, _ = burger.force(contact(u, 0.0, 1e-2, *geo), params, hist)
+    fn, fx, _, _ = burger.force(contact(0.61e-3, 0.0, 1e-2, *geo, ds=(1e-2, 0.0, 0.0)), params,
+                                hist)
+    assert hist[0] == burger.CORE
     assert -fx == pytest.approx(cfg.tangential.core_friction * fn, rel=1e-12)
 
 
 def test_every_effect_module_is_registered_and_chained():
-    modules = {m.name for m in pkgutil.iter_modules(effects.__path__)} - {"chain", "common"}
-    assert modules == set(chain.effect_names())
+    modules = {m.name for m in pkgutil.iter_modules(effects.__path__)} - {
+        "chain", "common", "registry"}
+    assert modules == set(registry.effect_names())
     # every registered effect sits in a slot the compiled chain calls
-    slots = (chain._S0, chain._S1, chain._S2, chain._S3, chain._S4, chain._S5)
-    assert slots[: chain.N_EFFECTS] == tuple(e.apply for e in chain.EFFECTS)
+    slots = (chain._S0, chain._S1, chain._S2, chain._S3, chain._S4, chain._S5, chain._S6,
+             chain._S7)
+    assert slots[: chain.N_EFFECTS] == tuple(e.apply for e in registry.EFFECTS)
     assert chain.N_EFFECTS <= chain.MAX_EFFECTS
 
 
-def _call(layout, u, u_dot):
-    hist = np.zeros(len(layout.history))
-    geo = (4e-3, 3e-4, 4e-3, 3e-4, False, 1e-3)
-    out = layout.law.force(
-        u, u_dot, 1e-3, *geo, 0, 0, 0, 0, 0, 1.0, layout.law_params, hist[: layout.n_law]
-    )
-    return layout.apply_effects(
-        u, u_dot, 1e-3, *geo, 0, 0, 0, 0, 0, 1.0, *out, layout.effect_params, hist[layout.n_law :]
-    )
+HOOKE_CONTACT = contact(1e-4, 0.2, 1e-3, 4e-3, 3e-4, 4e-3, 3e-4, m_eff=1e-3)
+
+
+def _call(cfg, params=None):
+    params = contact_force.packed_params(cfg) if params is None else params
+    hist = np.zeros(contact_force.history_width(cfg.law, params))
+    return contact_force.contact_force(contact_force.law_id(cfg.law), HOOKE_CONTACT, params, hist)
 
 
 def test_disabled_effect_changes_nothing_enabled_adds_its_term():
-    plain = Layout(ContactConfig(law="hooke"))
-    damped = Layout(
-        ContactConfig(law="hooke", effects={"normal_dashpot": {"coefficient_N_s_per_m": 3.0}})
-    )
-    base = _call(plain, 1e-4, 0.2)
-    assert (
-        base[0]
-        == plain.law.force(
-            1e-4,
-            0.2,
-            1e-3,
-            4e-3,
-            3e-4,
-            4e-3,
-            3e-4,
-            False,
-            1e-3,
-            0,
-            0,
-            0,
-            0,
-            0,
-            1.0,
-            plain.law_params,
-            np.zeros(plain.n_law),
-        )[0]
-    )
-    assert _call(damped, 1e-4, 0.2)[0] == pytest.approx(base[0] + 3.0 * 0.2, rel=1e-12)
-    assert math.isclose(plain.reach(3e-4, 3e-4), 0.0)
+    plain = ContactConfig(law="hooke")
+    base = _call(plain)
+    law_alone = hooke.force(HOOKE_CONTACT, hooke.pack(plain), np.zeros(len(hooke.HISTORY)))
+    assert base == (*law_alone, 0.0, 0.0, 0.0)
+    # the effects block present, every effect off: the same forces bit for bit
+    all_off = np.concatenate([hooke.pack(plain), [1.0], registry.pack_effects({})])
+    assert _call(plain, all_off) == base
+    damped = ContactConfig(law="hooke", effects={"normal_dashpot": {"coefficient_N_s_per_m": 3.0}})
+    assert _call(damped)[0] == pytest.approx(base[0] + 3.0 * 0.2, rel=1e-12)
+    assert math.isclose(contact_force.contact_reach(contact_force.law_id("hooke"), 3e-4, 3e-4,
+                                                    all_off), 0.0)

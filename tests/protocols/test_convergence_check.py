@@ -42,7 +42,7 @@ def test_changes_are_relative_to_the_default_and_the_control_is_kept_apart():
 
 
 def test_the_verdict_reads_the_rise_along_the_strain_axis():
-    from pcdem_cli.analysis.press_curve import StressStrain
+    from pcdem_cli.measure.press_curve import StressStrain
     from pcdem_cli.protocols.specimen.convergence import RISE_SLOPE, log_slope, readings
 
     strain = np.linspace(0.0, 0.15, 301)

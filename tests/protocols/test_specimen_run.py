@@ -12,17 +12,12 @@ import h5py
 import numpy as np
 import pytest
 
-from pcdem_cli.analysis.press_curve import PressTest
 from pcdem_cli.engine.numerics import EngineHealthError
 from pcdem_cli.io.run_file import read_provenance, read_series
+from pcdem_cli.measure.plate_record import press_test, press_test_from_dict, simulated_curve
+from pcdem_cli.measure.press_curve import PressTest
 from pcdem_cli.protocols.specimen import compaction
-from pcdem_cli.protocols.specimen.run import (
-    STAGES,
-    press_test,
-    press_test_from_dict,
-    run_specimen,
-    simulated_curve,
-)
+from pcdem_cli.protocols.specimen.run import STAGES, run_specimen
 from tests.protocols.conftest import SEED, with_changes
 
 STAGE_NAMES = [s.NAME for s in STAGES]

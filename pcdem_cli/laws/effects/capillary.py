@@ -12,8 +12,8 @@ import math
 from numba import njit
 from pydantic import Field
 
-from pcdem_cli.config.types import Positive, StrictModel
-from pcdem_cli.laws.effects.common import effective_radius, no_reach
+from pcdem_cli.laws.effects.common import effective_radius
+from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "capillary"
 HISTORY: tuple[str, ...] = ()
@@ -38,13 +38,11 @@ def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
     return 0.0, 0.0
 
 
-reach = no_reach  # acts only while the layers overlap
-
 
 @njit(cache=True)
-def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
-          wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
-    if u > 0.0:
-        r_star = effective_radius(r_i, t_i, r_j, t_j, wall)
+def apply(c, f, params, hist):
+    fn, ftx, fty, ftz, mx, my, mz = f
+    if c.u > 0.0:
+        r_star = effective_radius(c.r_i, c.t_i, c.r_j, c.t_j, c.wall)
         fn -= 4.0 * math.pi * r_star * params[0]
     return fn, ftx, fty, ftz, mx, my, mz

@@ -1,13 +1,6 @@
-"""Pieces several effects share: the reach of an effect that acts only in contact, and the
-effective radius of the outer spheres."""
+"""What several effects share: the effective radius of the outer spheres."""
 
 from numba import njit
-
-
-@njit(cache=True)
-def no_reach(t_i, t_j, params):
-    """An effect that acts only while the layers overlap reaches no gap."""
-    return 0.0
 
 
 @njit(cache=True, inline="always")

@@ -7,8 +7,7 @@ DEM codes use to reach quasi-static equilibrium faster) and the template for new
 from numba import njit
 from pydantic import Field
 
-from pcdem_cli.config.types import Positive, StrictModel
-from pcdem_cli.laws.effects.common import no_reach
+from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "normal_dashpot"
 HISTORY: tuple[str, ...] = ()
@@ -31,12 +30,10 @@ def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
     return 0.0, p.coefficient_N_s_per_m
 
 
-reach = no_reach  # acts only while the layers overlap
-
 
 @njit(cache=True)
-def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
-          wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
-    if u > 0.0:
-        fn += params[0] * u_dot
+def apply(c, f, params, hist):
+    fn, ftx, fty, ftz, mx, my, mz = f
+    if c.u > 0.0:
+        fn += params[0] * c.u_dot
     return fn, ftx, fty, ftz, mx, my, mz

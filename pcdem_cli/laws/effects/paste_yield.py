@@ -22,9 +22,8 @@ that stiffness.
 from numba import njit
 from pydantic import Field
 
-from pcdem_cli.config.types import Positive, StrictModel
-from pcdem_cli.laws.effects.common import no_reach
 from pcdem_cli.laws.geometry import paste_overlap_volume
+from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "paste_yield"
 HISTORY: tuple[str, ...] = ("force",)
@@ -50,17 +49,15 @@ def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
     return p.yield_base_N_per_m3 * volume_m3 / p.yield_displacement_m, 0.0
 
 
-reach = no_reach  # acts only while the layers overlap
-
 
 @njit(cache=True)
-def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
-          wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
-    if u <= 0.0:
+def apply(c, f, params, hist):
+    fn, ftx, fty, ftz, mx, my, mz = f
+    if c.u <= 0.0:
         hist[0] = 0.0
         return fn, ftx, fty, ftz, mx, my, mz
-    limit = params[0] * paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
-    f = hist[0] + limit / params[1] * u_dot * dt
-    f = min(max(f, -limit), limit)
-    hist[0] = f
-    return fn + f, ftx, fty, ftz, mx, my, mz
+    limit = params[0] * paste_overlap_volume(c.u, c.r_i, c.t_i, c.r_j, c.t_j, c.wall)
+    held = hist[0] + limit / params[1] * c.u_dot * c.dt
+    held = min(max(held, -limit), limit)
+    hist[0] = held
+    return fn + held, ftx, fty, ftz, mx, my, mz

@@ -30,9 +30,9 @@ Two spheres pressed head-on do not roll, so the effect is for specimens only.
 from numba import njit
 from pydantic import Field
 
-from pcdem_cli.config.types import NonNegative, Positive, StrictModel
-from pcdem_cli.laws.effects.common import effective_radius, no_reach
+from pcdem_cli.laws.effects.common import effective_radius
 from pcdem_cli.laws.tangential import cap_magnitude, rotate_into_plane
+from pcdem_cli.schema import NonNegative, Positive, StrictModel
 
 NAME = "rolling_resistance"
 HISTORY = ("m_x", "m_y", "m_z")  # the rolling spring's torque on i, global frame (N·m)
@@ -72,20 +72,19 @@ def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
     return 2.5 * p.stiffness_factor * p.tangential_stiffness_N_per_m, 0.0
 
 
-reach = no_reach  # acts only while the layers overlap
-
 
 @njit(cache=True)
-def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
-          wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
-    r_star = effective_radius(r_i, t_i, r_j, t_j, wall)
+def apply(c, f, params, hist):
+    fn, ftx, fty, ftz, mx, my, mz = f
+    nx, ny, nz = c.nx, c.ny, c.nz
+    r_star = effective_radius(c.r_i, c.t_i, c.r_j, c.t_j, c.wall)
     k_r = params[_FACTOR] * params[_K_T] * r_star * r_star
-    twist = wx * nx + wy * ny + wz * nz
-    rx, ry, rz = wx - twist * nx, wy - twist * ny, wz - twist * nz
+    twist = c.wx * nx + c.wy * ny + c.wz * nz
+    rx, ry, rz = c.wx - twist * nx, c.wy - twist * ny, c.wz - twist * nz
     sx, sy, sz = rotate_into_plane(hist[0], hist[1], hist[2], nx, ny, nz)
-    sx -= k_r * rx * dt
-    sy -= k_r * ry * dt
-    sz -= k_r * rz * dt
+    sx -= k_r * rx * c.dt
+    sy -= k_r * ry * c.dt
+    sz -= k_r * rz * c.dt
     sx, sy, sz = cap_magnitude(sx, sy, sz, params[_MU_R] * r_star * abs(fn))
     hist[0] = sx
     hist[1] = sy

@@ -11,9 +11,8 @@ import math
 from numba import njit
 from pydantic import Field
 
-from pcdem_cli.config.types import Positive, StrictModel
-from pcdem_cli.laws.effects.common import no_reach
 from pcdem_cli.laws.geometry import paste_overlap_volume
+from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "shear_thinning"
 HISTORY: tuple[str, ...] = ()
@@ -45,14 +44,12 @@ def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
     return 0.0, p.exponent * p.coefficient_N_per_m3 * volume_m3 / REFERENCE_SPEED_M_PER_S
 
 
-reach = no_reach  # acts only while the layers overlap
-
 
 @njit(cache=True)
-def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
-          wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
-    if u > 0.0 and u_dot != 0.0:
-        v_u = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
-        rate = (abs(u_dot) / REFERENCE_SPEED_M_PER_S) ** params[1]
-        fn += params[0] * v_u * math.copysign(rate, u_dot)
+def apply(c, f, params, hist):
+    fn, ftx, fty, ftz, mx, my, mz = f
+    if c.u > 0.0 and c.u_dot != 0.0:
+        v_u = paste_overlap_volume(c.u, c.r_i, c.t_i, c.r_j, c.t_j, c.wall)
+        rate = (abs(c.u_dot) / REFERENCE_SPEED_M_PER_S) ** params[1]
+        fn += params[0] * v_u * math.copysign(rate, c.u_dot)
     return fn, ftx, fty, ftz, mx, my, mz

@@ -18,10 +18,9 @@ only sqrt(m/k_s), which ``step_limits`` gives the engine.)
 from numba import njit
 from pydantic import Field
 
-from pcdem_cli.config.types import NonNegative, Positive, StrictModel
-from pcdem_cli.laws.effects.common import no_reach
 from pcdem_cli.laws.geometry import paste_overlap_volume
 from pcdem_cli.laws.tangential import cap_magnitude, rotate_into_plane
+from pcdem_cli.schema import NonNegative, Positive, StrictModel
 
 NAME = "wall_adhesion"
 HISTORY: tuple[str, ...] = ("shear_x", "shear_y", "shear_z")
@@ -49,21 +48,20 @@ def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
     return p.shear_base_N_per_m3 * volume_m3 / p.yield_displacement_m, 0.0
 
 
-reach = no_reach  # acts only while the layers overlap
-
 
 @njit(cache=True)
-def apply(u, u_dot, dt, r_i, t_i, r_j, t_j, wall, m_eff, dsx, dsy, dsz, nx, ny, nz,
-          wx, wy, wz, fn, ftx, fty, ftz, mx, my, mz, params, hist):  # fmt: skip
-    if not wall:
-        return fn, ftx, fty, ftz, mx, my, mz  # its slots stay at zero on pair contacts
-    if u <= 0.0:
+def apply(c, f, params, hist):
+    fn, ftx, fty, ftz, mx, my, mz = f
+    if not c.wall:
+        return f  # its slots stay at zero on pair contacts
+    if c.u <= 0.0:
         hist[0] = hist[1] = hist[2] = 0.0
-        return fn, ftx, fty, ftz, mx, my, mz
-    v_u = paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall)
+        return f
+    v_u = paste_overlap_volume(c.u, c.r_i, c.t_i, c.r_j, c.t_j, c.wall)
     k_s = params[0] * v_u / params[2]
-    sx, sy, sz = rotate_into_plane(hist[0], hist[1], hist[2], nx, ny, nz)
-    sx, sy, sz = cap_magnitude(sx - k_s * dsx, sy - k_s * dsy, sz - k_s * dsz, params[0] * v_u)
+    sx, sy, sz = rotate_into_plane(hist[0], hist[1], hist[2], c.nx, c.ny, c.nz)
+    sx, sy, sz = cap_magnitude(sx - k_s * c.dsx, sy - k_s * c.dsy, sz - k_s * c.dsz,
+                               params[0] * v_u)
     hist[0] = sx
     hist[1] = sy
     hist[2] = sz

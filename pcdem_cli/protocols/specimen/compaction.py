@@ -27,6 +27,7 @@ import numpy as np
 
 from ...engine.numerics import CORE_STIFFNESS_FIELD, SAFETY_FIELD, EngineHealthError
 from ...engine.walls import ORIGIN, VELOCITY
+from ...units import MPA_PER_PA
 from . import observe
 from .numerics import mean_outer_diameter
 from .scene import COMPACTION_SKIN_FRACTION, PLATE, plate, set_inertia_scaling, skin
@@ -129,7 +130,7 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
         if progress is not None:
             done = max(load / comp.stop_load_N, strain * height / comp.stop_displacement_m)
             progress.update(1.0 if stop_reason else min(done, 0.999), clock.steps,
-                            t_s=clock.time_s, strain=strain, stress_MPa=stress * 1e-6)
+                            t_s=clock.time_s, strain=strain, stress_MPa=stress * MPA_PER_PA)
     if progress is not None:
         progress.done()
     ctx.snapshot(name)

@@ -28,11 +28,13 @@ from pathlib import Path
 
 import numpy as np
 
-from ...analysis.press_curve import strain_at_stress, stress_at_strain
-from ...analysis.tables import markdown, write_csv
+from ...io.tables import markdown, write_csv
+from ...measure.plate_record import REPORTED_STRAINS, press_test, simulated_curve
+from ...measure.press_curve import strain_at_stress, stress_at_strain
 from ...progress import Progress
+from ...units import MPA, MPA_PER_PA
 from . import compaction, deposition, strike_off
-from .run import STRAINS, prepare, press_test, simulated_curve
+from .run import prepare
 from .stage import RunContext
 
 TOLERANCE = 0.05
@@ -90,11 +92,11 @@ def check_convergence(cfg, out_dir: Path, config_path: str, quiet: bool = False)
         curves[name] = simulated_curve(record.arrays(compaction.NAME), test)
         row = {"variant": name, "dt_s": var.compaction.dt_s,
                "mass_scaling": var.compaction.mass_scaling}
-        for e in STRAINS:
+        for e in REPORTED_STRAINS:
             value = stress_at_strain(curves[name], e)
-            row[f"stress_{e:.2f}_MPa"] = None if value is None else value * 1e-6
+            row[f"stress_{e:.2f}_MPa"] = None if value is None else value * MPA_PER_PA
         for level in STRESSES_MPA:
-            row[f"strain_at_{level:g}_MPa"] = strain_at_stress(curves[name], level * 1e6)
+            row[f"strain_at_{level:g}_MPa"] = strain_at_stress(curves[name], level * MPA)
         rows.append(row)
     result = _changes(rows, readings(curves["default"]))
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -120,7 +122,7 @@ def readings(default_curve) -> list[str]:
     """The row keys the verdict uses (module docstring): stresses at strains of the low-slope
     stretch, strains at stresses."""
     keys = []
-    for e in STRAINS:
+    for e in REPORTED_STRAINS:
         slope = log_slope(default_curve, e)
         if slope is not None and slope <= RISE_SLOPE:
             keys.append(f"stress_{e:.2f}_MPa")
@@ -180,7 +182,7 @@ def _plot(curves: dict, path: Path, name: str) -> None:
 
     fig, ax = plt.subplots(figsize=(6.0, 4.2), constrained_layout=True)
     for label, c in curves.items():
-        ax.plot(c.strain, c.stress_Pa * 1e-6, label=label)
+        ax.plot(c.strain, c.stress_Pa * MPA_PER_PA, label=label)
     ax.set_xlabel("strain")
     ax.set_ylabel("stress (MPa)")
     ax.set_title(f"{name}: compaction numerics")

@@ -9,13 +9,14 @@ import os
 
 import numba
 
-from ...analysis.press_curve import StressStrain
 from ...config.mix import MixConfig
 from ...engine.numerics import EngineHealthError
+from ...measure.plate_record import press_test, simulated_curve
+from ...measure.press_curve import StressStrain
 from ...worker_pool import worker_pool
 from . import compaction, deposition, strike_off
 from .convergence import MemoryRecord
-from .run import prepare, press_test, simulated_curve
+from .run import prepare
 from .stage import RunContext
 
 

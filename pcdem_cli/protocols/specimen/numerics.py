@@ -1,7 +1,7 @@
 """Automatic numerics of a specimen run: core stiffness, inertia scaling and time step per stage.
 
-Orders of magnitude are in DESIGN.md ("Numerics"); the rules, each reported in the run's
-provenance:
+Orders of magnitude are in docs/design.md ("Numerics: orders of magnitude"); the rules, each
+reported in the run's provenance:
 
 Core stiffness (Eq. 17's k_n,inner). The paper's 5.5e10 N/m would need ~1e-7 s steps. It only has
 to keep the cores from interpenetrating, so "auto" takes the smallest stiffness that keeps the
@@ -33,8 +33,8 @@ the true masses.
 Time step. ``engine.numerics.stable_time_step`` from the stiffest contact (core or paste at full
 paste overlap, plus the springs of the enabled contact effects), the smallest inertial mass and
 the explicit dashpots of the law and the effects, times the safety factor; or the fixed step of
-the config. Each effect states what it adds at a given paste overlap
-(``laws.effects.chain.step_limits``).
+the config. The law and each effect state what they add at a given paste overlap (their
+``step_limits``; ``laws.effects.registry.step_limits`` sums the effects').
 """
 
 import dataclasses
@@ -43,7 +43,8 @@ from dataclasses import asdict, dataclass
 
 from ...config.mix import MixConfig
 from ...engine.numerics import stable_time_step
-from ...laws.effects.chain import step_limits
+from ...laws import registry
+from ...laws.effects.registry import step_limits
 from ...laws.geometry import paste_overlap_volume
 from ...mix.population import Population
 
@@ -126,10 +127,10 @@ def settling_core_stiffness(cfg: MixConfig, pop: Population, d_mean: float,
     fraction = cfg.numerics.core_stiffness.max_core_overlap_fraction
     dep = cfg.protocol.deposition
     column = (pop.coated_density * dep.loose_packing_fraction * GRAVITY
-              * (cfg.geometry.mould.height_m + dep.fill_height_above_mould_mm * 1e-3))
+              * (cfg.geometry.mould.height_m + dep.fill_height_above_mould_m))
     k_static = FORCE_CHAIN_FACTOR * column * d_mean**2 / (fraction * d_mean)
     k_impact = 0.0
-    bed_top = cfg.geometry.mould.height_m + dep.fill_height_above_mould_mm * 1e-3
+    bed_top = cfg.geometry.mould.height_m + dep.fill_height_above_mould_m
     drop = max(fall_height_m - bed_top, d_mean)
     for c in pop.classes:
         energy = c.particle_mass_kg * GRAVITY * drop
@@ -142,20 +143,15 @@ def settling_core_stiffness(cfg: MixConfig, pop: Population, d_mean: float,
 
 def paste_impact_energy(cfg: MixConfig, r: float, t: float, n: int = 64) -> float:
     """Energy the paste layer of one particle stores against a wall at full paste overlap as a
-    spring k(u) = K·B·V_u(u), B the stiffest base coefficient of the law (J, trapezoidal)."""
-    k_base = _paste_stiffness_base(cfg)
+    spring k(u), the law's stiffest spring at the paste volume V_u(u) (its ``step_limits``;
+    J, midpoint rule). A law without a paste layer stores none."""
+    law = registry.get_law(cfg.contact.law)
+    if not law.PASTE_LAYER:
+        return 0.0
+    row = law.pack(cfg.contact)
     u = [t * (k + 0.5) / n for k in range(n)]
-    return sum(k_base * paste_overlap_volume(x, r, t, 0.0, 0.0, True) * x * t / n for x in u)
-
-
-def _paste_stiffness_base(cfg: MixConfig) -> float:
-    c = cfg.contact
-    if c.law == "burger":
-        return c.scaling_K * max(c.burger.maxwell_stiffness_base_N_per_m4,
-                                 c.burger.kelvin_stiffness_base_N_per_m4)
-    if c.law == "kelvin_voigt":
-        return c.scaling_K * c.kelvin_voigt.stiffness_base_N_per_m4
-    return 0.0
+    return sum(law.step_limits(row, paste_overlap_volume(x, r, t, 0.0, 0.0, True))[0] * x * t / n
+               for x in u)
 
 
 def _mass_scaling(policy_cfg, rate, d_mean, rho, preload_Pa) -> float:
@@ -183,11 +179,6 @@ def _paste_extremes(cfg: MixConfig, pop: Population) -> tuple[float, float, floa
     volume = max(paste_overlap_volume(2.0 * t, r, t, r, t, False),
                  paste_overlap_volume(t, r, t, 0.0, 0.0, True))
     k_effects, c_effects = step_limits(cfg.contact.effects, volume)
-    law = cfg.contact.law
-    if law == "hooke":
-        return cfg.contact.hooke.stiffness_N_per_m, c_effects, k_effects
-    # the trapezoidal Burgers step is implicit: its tangent stiffness is below k_mn and it
-    # adds no explicit dashpot (laws/burgers_step.py); the Kelvin-Voigt dashpot is explicit
-    eta = (volume * cfg.contact.scaling_K * cfg.contact.kelvin_voigt.viscosity_base_N_s_per_m4
-           if law == "kelvin_voigt" else 0.0)
-    return volume * _paste_stiffness_base(cfg), eta + c_effects, k_effects
+    law = registry.get_law(cfg.contact.law)
+    k_law, c_law = law.step_limits(law.pack(cfg.contact), volume)
+    return k_law, c_law + c_effects, k_effects

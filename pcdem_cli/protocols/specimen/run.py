@@ -13,12 +13,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ...analysis.press_curve import PressTest, StressStrain, process_press_log, stress_at_strain
 from ...config.mix import MixConfig
 from ...io.run_file import RunFile, read_series
 from ...io.xdmf import write_xdmf
+from ...measure.plate_record import REPORTED_STRAINS, press_test, simulated_curve
+from ...measure.press_curve import stress_at_strain
 from ...mix.population import Population, build_population
 from ...provenance import config_hash, versions
+from ...units import MPA_PER_PA
 from ..placement import place_population
 from . import compaction, deposition, strike_off
 from .numerics import choose_numerics
@@ -26,20 +28,6 @@ from .scene import build_scene, build_simulation, law_params
 from .stage import RunContext
 
 STAGES = (deposition, strike_off, compaction)
-STRAINS = (0.05, 0.10, 0.15)  # where summary.json reports the stress
-
-
-def press_test(cfg: MixConfig) -> PressTest:
-    return press_test_from_dict(cfg.model_dump(mode="json"))
-
-
-def press_test_from_dict(config: dict) -> PressTest:
-    """The same test from a resolved config read back from a run file."""
-    g, comp = config["geometry"], config["protocol"]["compaction"]
-    return PressTest(mould_diameter_m=g["mould"]["diameter_mm"] * 1e-3,
-                     specimen_height_m=g["mould"]["height_mm"] * 1e-3,
-                     preload_Pa=comp["preload_MPa"] * 1e6, stop_load_N=comp["stop_load_kN"] * 1e3,
-                     stop_displacement_m=comp["stop_displacement_mm"] * 1e-3)
 
 
 def poured_population(cfg: MixConfig, pop: Population) -> Population:
@@ -49,16 +37,6 @@ def poured_population(cfg: MixConfig, pop: Population) -> Population:
                                                                          * factor)))
                     for c in pop.classes)
     return dataclasses.replace(pop, classes=classes)
-
-
-def simulated_curve(series: dict[str, np.ndarray], test: PressTest) -> StressStrain:
-    """The plate record processed as the press log of the test method (analysis.press_curve).
-
-    The record is cut at the pre-load first, so the displacement stop counts from there, as the
-    run's own stop criterion does."""
-    stress = series["load_N"] / test.area_m2
-    start = int(np.argmax(stress >= test.preload_Pa)) if np.any(stress >= test.preload_Pa) else 0
-    return process_press_log(series["displacement_m"][start:], series["load_N"][start:], test)
 
 
 def prepare(cfg: MixConfig, seed: int):
@@ -135,10 +113,11 @@ def specimen_summary(cfg, seed, config_path, n_poured, numerics, results, series
         "specimen_mass_kg": so["specimen_mass_kg"],
         "initial_porosity": so["initial_porosity"],
         "final_porosity": float(series["porosity"][-1]),
-        "max_stress_MPa": float(series["stress_Pa"].max() * 1e-6),
+        "max_stress_MPa": float(series["stress_Pa"].max() * MPA_PER_PA),
         "final_strain": float(series["strain"][-1]),
         "stop_reason": comp["stop_reason"],
-        "stress_at_strain": {f"{e:.2f}": _mpa(stress_at_strain(curve, e)) for e in STRAINS},
+        "stress_at_strain": {f"{e:.2f}": _mpa(stress_at_strain(curve, e))
+                             for e in REPORTED_STRAINS},
         "quasi_static": {
             "inertial_number_max": float(series["inertial_number"][loaded].max())
             if loaded.any() else None,
@@ -164,4 +143,4 @@ def specimen_summary(cfg, seed, config_path, n_poured, numerics, results, series
 
 
 def _mpa(value):
-    return None if value is None else value * 1e-6
+    return None if value is None else value * MPA_PER_PA

@@ -13,10 +13,10 @@ import numpy as np
 from ...config.contact import CoreParams
 from ...config.mix import MixConfig
 from ...engine import walls
-from ...engine.contact import packed_params
 from ...engine.numerics import FIXED_STEP_FIELD, SAFETY_FIELD, HealthLimits
 from ...engine.simulation import Simulation
 from ...engine.state import Particles, spheres
+from ...laws.contact_force import packed_params
 from ...mix.population import Population
 from ..placement import Placement
 

@@ -1,9 +1,9 @@
-"""The one place that sets the Numba compilation flags of the engine.
+"""The guard against stale kernels in Numba's on-disk cache.
 
-``cache=True`` keeps compiled kernels on disk, so a warm start skips compilation;
-``error_model="numpy"`` lets divisions skip the Python zero-division check (the kernels
-guard their own divisions); ``fastmath`` stays off so NaN checks and IEEE results hold and
-a run is reproducible bit for bit for a given thread count.
+Numba checks only the source file of a cached function itself, not the files of the
+functions it calls, so after an edit of a law, a wall or an effect the engine's cached
+kernels would silently keep the old machine code. A fingerprint of every source with
+compiled code, stored beside the engine's cache, catches that.
 """
 
 import hashlib
@@ -11,9 +11,6 @@ import os
 from pathlib import Path
 
 import numba
-
-JIT = {"cache": True, "nogil": True, "error_model": "numpy"}
-PARALLEL_JIT = {**JIT, "parallel": True}
 
 
 def _sources_fingerprint(folders) -> str:
@@ -25,8 +22,10 @@ def _sources_fingerprint(folders) -> str:
     return digest.hexdigest()
 
 
-#: package folders with cached kernels that call into engine or law sources
+#: package folders with cached kernels that call into sources of other files
 _GUARDED = ("engine", "laws", "laws/effects", "calibrate")
+#: the sources those kernels call into (``laws`` includes ``laws/effects``)
+_FINGERPRINTED = ("jit", "engine", "laws")
 
 
 def _cache_folder(source_folder: Path) -> Path:
@@ -50,11 +49,11 @@ def drop_stale_cache() -> None:
     Where the cache folder cannot be written, Numba uses another one and this guard does
     nothing.
     """
-    engine = Path(os.path.abspath(__file__)).parent
-    package = engine.parent
+    package = Path(os.path.abspath(__file__)).parent.parent
+    engine = package / "engine"
     cache = _cache_folder(engine)
     stamp = cache / "engine_sources.sha256"
-    fingerprint = _sources_fingerprint([engine, package / "laws"])
+    fingerprint = _sources_fingerprint([package / folder for folder in _FINGERPRINTED])
     try:
         if stamp.exists() and stamp.read_text() == fingerprint:
             return

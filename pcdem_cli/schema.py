@@ -1,4 +1,5 @@
-"""Shared building blocks of the config schema: the strict base model and constrained types."""
+"""Building blocks of every schema (config sections, law and effect parameters): the strict base
+model and constrained field types. Below the config and the laws, so both can use them."""
 
 from typing import Annotated
 

@@ -7,7 +7,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from .driver import M_TO_MM, ContactRecord  # noqa: E402
+from ..laws.driver import ContactRecord  # noqa: E402
+from ..units import MM  # noqa: E402
 
 MN = 1.0e3  # N → mN
 
@@ -16,7 +17,7 @@ def plot_contact(rec: ContactRecord, path: Path, title: str = "") -> None:
     """Force-overlap (a), force-time (b) and the four Burger coefficients over time (c)."""
     fig, axes = plt.subplots(1, 3, figsize=(13.5, 4.0), constrained_layout=True)
     ax = axes[0]
-    ax.plot(rec.overlap_m * M_TO_MM, rec.force_N * MN, color="C0")
+    ax.plot(rec.overlap_m / MM, rec.force_N * MN, color="C0")
     ax.axhline(0.0, color="0.6", lw=0.8)
     ax.set_xlabel("overlap u (mm)")
     ax.set_ylabel("normal force F (mN)")
@@ -48,7 +49,7 @@ def plot_recovery(records: dict[str, ContactRecord], t_removed: float, path: Pat
     """Overlap under a force held then removed, one line per law (paper §4.3.1)."""
     fig, axes = plt.subplots(1, 2, figsize=(10.5, 4.0), constrained_layout=True)
     for k, (label, rec) in enumerate(records.items()):
-        axes[0].plot(rec.time_s, rec.overlap_m * M_TO_MM, color=f"C{k}", label=label)
+        axes[0].plot(rec.time_s, rec.overlap_m / MM, color=f"C{k}", label=label)
         axes[1].plot(rec.time_s, rec.force_N * MN, color=f"C{k}", label=label)
     for ax in axes:
         ax.axvline(t_removed, color="0.6", lw=0.8, ls=":")

@@ -1,4 +1,5 @@
-"""``pcdem contact``: read a contact config and a history, run the driver, write the outputs."""
+"""The single-contact test of ``pcdem contact``: a contact config and an imposed overlap history
+(CSV) in, the driver's record out."""
 
 import csv
 import math
@@ -6,12 +7,11 @@ from pathlib import Path
 
 import numpy as np
 
-from pcdem_cli.config import load_model
-from pcdem_cli.config.contact_test import MM, ContactTestConfig
-from pcdem_cli.errors import UserError
-
-from .driver import ContactRecord, Pair, run_overlap_history
-from .plots import plot_contact
+from ..config import load_model
+from ..config.contact_test import ContactTestConfig
+from ..errors import UserError
+from ..laws.driver import ContactRecord, Pair, run_overlap_history
+from ..units import MM
 
 REQUIRED = ("time_s", "overlap_mm")
 OPTIONAL = ("tangential_mm",)
@@ -69,21 +69,17 @@ def read_history(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]
 def pair_of(cfg: ContactTestConfig) -> Pair:
     i, j = cfg.particle_i, cfg.particle_j
     return Pair(
-        core_radius_i_m=i.core_radius_mm * MM,
-        paste_i_m=i.paste_thickness_mm * MM,
-        core_radius_j_m=j.core_radius_mm * MM if j else 0.0,
-        paste_j_m=j.paste_thickness_mm * MM if j else 0.0,
+        core_radius_i_m=i.core_radius_m,
+        paste_i_m=i.paste_thickness_m,
+        core_radius_j_m=j.core_radius_m if j else 0.0,
+        paste_j_m=j.paste_thickness_m if j else 0.0,
         wall=j is None,
         mass_eff_kg=cfg.effective_mass_kg,
     )
 
 
-def run_contact_test(config: Path, history: Path, out: Path) -> ContactRecord:
-    """Run one contact through the history; write ``out/contact.csv`` and ``out/contact.png``."""
+def run_contact_test(config: Path, history: Path) -> tuple[ContactTestConfig, ContactRecord]:
+    """The config read from ``config`` and the record of its contact through ``history``."""
     cfg = load_model(config, ContactTestConfig)
     t, u, s = read_history(history)
-    rec = run_overlap_history(cfg.contact, pair_of(cfg), t, u, s)
-    out.mkdir(parents=True, exist_ok=True)
-    rec.to_csv(out / "contact.csv")
-    plot_contact(rec, out / "contact.png", f"{cfg.contact.law} law: {history.name}")
-    return rec
+    return cfg, run_overlap_history(cfg.contact, pair_of(cfg), t, u, s)

@@ -1,0 +1,27 @@
+"""How pcdem's compiled code is built and started: the Numba flags, the stale-cache guard and
+the threading layer.
+
+It sits below every package with compiled code (laws, engine, calibrate). Importing it
+changes nothing: ``prepare()`` does the two things that must happen once per process before
+the first compiled kernel runs, and is called where work starts (the command line, a
+``Simulation``, the single-contact driver, the two-sphere fast loop, the test suite).
+"""
+
+from .cache_guard import drop_stale_cache
+from .flags import INLINE, JIT, PARALLEL_JIT
+from .threads import prefer_openmp, threading_layer
+
+__all__ = ["INLINE", "JIT", "PARALLEL_JIT", "prepare", "threading_layer"]
+
+_prepared = False
+
+
+def prepare() -> None:
+    """Clear cached kernels compiled from older sources, then put OpenMP first in the threading
+    layer's order (unless the user chose one). Idempotent; cheap after the first call."""
+    global _prepared
+    if _prepared:
+        return
+    drop_stale_cache()
+    prefer_openmp()
+    _prepared = True

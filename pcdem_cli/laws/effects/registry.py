@@ -1,0 +1,94 @@
+"""The one list of effects, ``EFFECTS``, and what the Python side needs of it: names, the
+packed row, the history slots, the time-step limits. Adding an effect is its module plus one
+entry here (and its fitting entry in ``diagnose/candidates.py``); each module is checked
+against the contract (``laws/contract.py``) when this module is imported.
+
+``register`` adds an effect defined outside the package; like a law's, it must come before
+the config schema and the compiled chain (``chain``) are imported, which read the list once.
+
+Packed layout (``pack_effects``): a header of two floats per registered effect (offset of its
+parameter block in this row, offset of its history block in the effect history), then per effect
+a block ``[enabled, *params]``. Offsets live in the data, not in the compiled code, so resizing an
+effect never leaves a stale cached kernel behind. A disabled effect costs one branch.
+"""
+
+from types import ModuleType
+
+import numpy as np
+
+from ..contract import ContractError, check_effect
+from . import (
+    capillary,
+    normal_dashpot,
+    paste_yield,
+    rolling_resistance,
+    shear_thinning,
+    wall_adhesion,
+)
+
+#: the registry, in order of application. Rolling resistance comes last: its torque limit uses
+#: the normal force with every other effect in it.
+EFFECTS: tuple[ModuleType, ...] = (normal_dashpot, paste_yield, shear_thinning, capillary,
+                                   wall_adhesion, rolling_resistance)
+HEADER = 2  # floats per effect in the header: parameter offset, history offset
+
+
+def _check_all(effects) -> None:
+    for e in effects:
+        check_effect(e)
+    names = [e.NAME for e in effects]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise ContractError(f"effect names registered twice: {', '.join(twice)}")
+
+
+_check_all(EFFECTS)
+
+
+def register(module: ModuleType) -> None:
+    """Add an effect module to the registry (checked first); see the module docstring."""
+    global EFFECTS
+    _check_all((*EFFECTS, module))
+    EFFECTS = (*EFFECTS, module)
+
+
+def effect_names() -> tuple[str, ...]:
+    return tuple(e.NAME for e in EFFECTS)
+
+
+def get_effect(name: str) -> ModuleType:
+    for e in EFFECTS:
+        if e.NAME == name:
+            return e
+    raise KeyError(f"unknown effect {name!r}; known: {', '.join(effect_names())}")
+
+
+def history_names() -> tuple[str, ...]:
+    """Effect history slots, each named ``<effect>.<slot>``, in chain order."""
+    return tuple(f"{e.NAME}.{slot}" for e in EFFECTS for slot in e.HISTORY)
+
+
+def pack_effects(enabled: dict) -> np.ndarray:
+    """Row for the chain from ``{name: validated Params}`` (absent names are off)."""
+    header, blocks = [], []
+    p_offset = HEADER * len(EFFECTS)
+    h_offset = 0
+    for e in EFFECTS:
+        on = e.NAME in enabled
+        values = list(e.pack(enabled[e.NAME])) if on else [0.0] * len(e.PARAMS)
+        header += [float(p_offset), float(h_offset)]
+        blocks += [1.0 if on else 0.0, *values]
+        p_offset += 1 + len(e.PARAMS)
+        h_offset += len(e.HISTORY)
+    return np.array(header + blocks, dtype=np.float64)
+
+
+def step_limits(enabled: dict, volume_m3: float) -> tuple[float, float]:
+    """(stiffness N/m, explicit dashpot N·s/m) the effects of ``{name: validated Params}`` add
+    to a contact whose paste overlap is ``volume_m3``, for the engine's stable time step."""
+    stiffness = dashpot = 0.0
+    for name, params in enabled.items():
+        k, c = get_effect(name).step_limits(params, volume_m3)
+        stiffness += k
+        dashpot += c
+    return stiffness, dashpot
