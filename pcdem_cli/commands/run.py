@@ -25,9 +25,10 @@ def register(app: typer.Typer) -> None:
         config: Path = typer.Argument(..., help="mix config file (YAML)"),
         out: Path | None = typer.Option(None, "--out", help="output folder "
                                         "(default results/<config name>)"),
-        seeds: int = typer.Option(1, "--seeds", min=1, max=100, help="specimens to simulate "
-                                  "(seeds numerics.seed, +1, ...); the paper averages 5 glass, "
-                                  "3 limestone"),
+        seeds: int | None = typer.Option(None, "--seeds", min=1, max=100, help="specimens to "
+                                         "simulate (seeds numerics.seed, +1, ...); default: the "
+                                         "config's protocol.specimens (the paper's 5 for glass, "
+                                         "3 for limestone)"),
         law: str | None = typer.Option(None, "--law", help="override contact.law "
                                        f"({', '.join(SPECIMEN_LAWS)})"),
         measured: Path | None = typer.Option(None, "--measured", help="folder of measured "
@@ -56,9 +57,8 @@ def register(app: typer.Typer) -> None:
         threads = threads or cfg.numerics.threads
         if threads is not None:
             numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
-        first = cfg.numerics.seed
         try:
-            run_specimens(cfg, list(range(first, first + seeds)), out, str(config),
+            run_specimens(cfg, specimen_seeds(cfg, seeds), out, str(config),
                           quiet=quiet, compare_laws=tuple(compare_law))
             summary = write_report(out, meas, str(measured) if measured else "")
             checked = check_convergence(cfg, out, str(config), quiet=quiet) if convergence \
@@ -68,6 +68,13 @@ def register(app: typer.Typer) -> None:
         typer.echo(_human(summary, out))
         if checked is not None:
             typer.echo(f"convergence ({out}/convergence.md): {verdict(checked)}")
+
+
+def specimen_seeds(cfg, seeds: int | None) -> list[int]:
+    """The seeds to run: ``seeds`` of them (``--seeds``), or the config's
+    ``protocol.specimens``, from ``numerics.seed`` on."""
+    count = cfg.protocol.specimens if seeds is None else seeds
+    return list(range(cfg.numerics.seed, cfg.numerics.seed + count))
 
 
 def _human(summary: dict, out: Path) -> str:

@@ -32,6 +32,7 @@ from numba import njit
 
 from ..jit import INLINE
 from . import registry
+from .contract import check_row
 from .effects import chain
 from .effects import registry as effects_registry
 
@@ -75,7 +76,7 @@ def packed_params(contact) -> np.ndarray:
     """The parameter row of a ``ContactConfig``: the law's row, then (only when some effect is
     on) the flag 1 and the effects chain's row."""
     law = registry.get_law(contact.law)
-    row = law.pack(contact)
+    row = check_row(law, law.pack(contact))
     if not contact.effects:
         return row
     return np.concatenate([row, [1.0], effects_registry.pack_effects(contact.effects)])

@@ -6,7 +6,7 @@ import pytest
 
 from pcdem_cli.diagnose.candidates import TWO_SPHERE, two_sphere_candidates
 from pcdem_cli.diagnose.shyshko import diagnose_shyshko
-from pcdem_cli.laws.effects import chain
+from pcdem_cli.laws.effects import registry as effect_registry
 from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
 from pcdem_cli.synth.two_sphere_model import ModelRecipe, make_model_data
 
@@ -26,7 +26,7 @@ def reference():
 
 
 def test_every_effect_for_the_two_sphere_test_is_a_candidate_and_is_tested():
-    applying = {e.NAME for e in chain.EFFECTS if "two_sphere" in e.APPLIES_TO}
+    applying = {e.NAME for e in effect_registry.EFFECTS if "two_sphere" in e.APPLIES_TO}
     assert {c.effect for c in two_sphere_candidates()} == applying
     assert set(HIDDEN) == applying <= set(TWO_SPHERE)
 

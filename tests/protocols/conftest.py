@@ -38,6 +38,7 @@ SMALL = {
         "plate": {"diameter_mm": 55.0},
     },
     "protocol": {
+        "specimens": 1,
         "deposition": {"fill_height_above_mould_mm": 20.0, "max_time_s": 0.6},
         "strike_off": {"settle_max_time_s": 0.2},
         "compaction": {
