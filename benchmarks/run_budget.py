@@ -17,7 +17,8 @@ from pathlib import Path
 
 
 def run_one(config: Path, out: Path, threads: int | None) -> dict:
-    cmd = [sys.executable, "-m", "pcdem_cli", "run", str(config), "--out", str(out), "--quiet"]
+    cmd = [sys.executable, "-m", "pcdem_cli", "run", str(config), "--out", str(out), "--seeds",
+           "1", "--quiet"]
     if threads:
         cmd += ["--threads", str(threads)]
     start = time.perf_counter()

@@ -1,6 +1,7 @@
 # Parameters of Pieralisi, Cavalaro & Aguado, "Discrete element modelling of the fresh state
 # behavior of pervious concrete", stated once for every mix. The schema has the same values as
-# defaults; they are written out here so a reader sees, in one file, what the paper fixes.
+# defaults (tests/config/test_defaults.py checks it); they are written out here so a reader
+# sees, in one file, what the paper fixes and where pcdem departs from it (K).
 # Values are fitted (Table 2: on the two-sphere test of Shyshko et al.; Table 3: on mix G0.22)
 # or measured (geometry, protocol, §2.3-2.4). Fields marked "assumed" are not in the paper.
 
