@@ -39,8 +39,8 @@ def pair_forces(particles, pairs, law, params, dt):
     """Fill force (m, 3), moment (m, 3 or 6) and arm (m, 2) of every listed pair
     (``particles``: ``state.ParticleArrays``, ``pairs``: ``state.PairArrays``)."""
     x, v, w = particles.x, particles.v, particles.w
-    core_radius, layer, mass_inertial = particles.core_radius, particles.layer, \
-        particles.mass_inertial
+    core_radius, layer = particles.core_radius, particles.layer
+    mass_inertial = particles.mass_inertial
     owner, partner, history = pairs.owner, pairs.partner, pairs.history
     force, moment, arm = pairs.force, pairs.moment, pairs.arm
     couple = moment.shape[1] > 3
