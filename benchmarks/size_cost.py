@@ -14,9 +14,9 @@ import statistics
 import time
 
 import numba
-from pcdem_cli.jit import threading_layer
 
 import pcdem_cli.engine  # noqa: F401 (chooses the threading layer before any kernel runs)
+from pcdem_cli.jit import threading_layer
 from pcdem_cli.protocols import pour_benchmark as pb
 
 

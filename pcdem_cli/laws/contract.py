@@ -127,6 +127,17 @@ def check_effect(module) -> None:
     _compiled(module, "apply")
 
 
+def check_registry(modules, check) -> None:
+    """Check every module of a registry with ``check`` (``check_law`` or ``check_effect``),
+    and that no name is registered twice."""
+    for module in modules:
+        check(module)
+    names = [module.NAME for module in modules]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise ContractError(f"names registered twice: {', '.join(twice)}")
+
+
 def check_row(module, row: np.ndarray) -> np.ndarray:
     """A packed row as the kernels need it: float64, one value per PARAMS entry."""
     row = np.asarray(row, dtype=np.float64)

@@ -14,28 +14,17 @@ read the list once, and a law registered later is refused by them with that mess
 from types import ModuleType
 
 from . import burger, hooke, kelvin_voigt
-from .contract import ContractError, check_law
+from .contract import check_law, check_registry
 
 #: the registry: the laws pcdem knows, by ``contact.law`` name
 LAWS: tuple[ModuleType, ...] = (burger, kelvin_voigt, hooke)
-
-
-def _check_all(laws) -> None:
-    for law in laws:
-        check_law(law)
-    names = [law.NAME for law in laws]
-    twice = sorted({n for n in names if names.count(n) > 1})
-    if twice:
-        raise ContractError(f"contact law names registered twice: {', '.join(twice)}")
-
-
-_check_all(LAWS)
+check_registry(LAWS, check_law)
 
 
 def register(module: ModuleType) -> None:
     """Add a law module to the registry (checked first); see the module docstring."""
     global LAWS
-    _check_all((*LAWS, module))
+    check_registry((*LAWS, module), check_law)
     LAWS = (*LAWS, module)
 
 

@@ -7,8 +7,7 @@ import pytest
 
 from pcdem_cli.config.contact import ContactConfig
 from pcdem_cli.engine import walls
-from pcdem_cli.laws import contact_force
-from pcdem_cli.laws import hooke
+from pcdem_cli.laws import contact_force, hooke
 from tests.engine.helpers import RADIUS, simulation
 
 GAMMA = 0.05  # N/m

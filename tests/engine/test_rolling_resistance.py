@@ -9,8 +9,7 @@ import pytest
 
 from pcdem_cli.config.contact import ContactConfig
 from pcdem_cli.engine import walls
-from pcdem_cli.laws import contact_force
-from pcdem_cli.laws import hooke
+from pcdem_cli.laws import contact_force, hooke
 
 from .helpers import MASS, RADIUS, STIFFNESS, contact_time, simulation
 from .test_bookkeeping import _pile

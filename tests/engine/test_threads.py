@@ -6,8 +6,8 @@ import numba
 import numpy as np
 import pytest
 
-from pcdem_cli.jit import threads
 from pcdem_cli.engine.forces import largest_overlap_fraction
+from pcdem_cli.jit import threads
 
 
 @pytest.fixture

@@ -6,8 +6,8 @@ import pytest
 
 from pcdem_cli.config.contact import ContactConfig
 from pcdem_cli.laws import burger
-from pcdem_cli.laws.contract import contact
 from pcdem_cli.laws.burger import CORE, LOAD, STRICTION, TENSION, UNLOAD
+from pcdem_cli.laws.contract import contact
 from pcdem_cli.laws.driver import Pair, linear_ramps, run_force_history, run_overlap_history
 
 PAIR = Pair(4e-3, 0.3e-3, 4e-3, 0.3e-3)

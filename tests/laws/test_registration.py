@@ -59,7 +59,8 @@ SCRIPT = textwrap.dedent(f"""
     print(json.dumps({{
         "laws": registry.names(), "history": contact_force.history_names("toy_spring", row),
         "pair_fn": -pair.force[0, 2], "pair_calls": pair.history[0].tolist(),
-        "floor_reaction": on_floor.reaction[0, 2], "floor_calls": on_floor.wall_history[0, 0].tolist(),
+        "floor_reaction": on_floor.reaction[0, 2],
+        "floor_calls": on_floor.wall_history[0, 0].tolist(),
         "driver_force": rec.force_N.tolist(), "driver_overlap": rec.overlap_m.tolist(),
         "driver_k": rec.coefficients["k_N_per_m"].tolist()}}))
 """)

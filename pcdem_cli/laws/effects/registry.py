@@ -16,7 +16,7 @@ from types import ModuleType
 
 import numpy as np
 
-from ..contract import ContractError, check_effect
+from ..contract import check_effect, check_registry
 from . import (
     capillary,
     normal_dashpot,
@@ -30,25 +30,14 @@ from . import (
 #: the normal force with every other effect in it.
 EFFECTS: tuple[ModuleType, ...] = (normal_dashpot, paste_yield, shear_thinning, capillary,
                                    wall_adhesion, rolling_resistance)
+check_registry(EFFECTS, check_effect)
 HEADER = 2  # floats per effect in the header: parameter offset, history offset
-
-
-def _check_all(effects) -> None:
-    for e in effects:
-        check_effect(e)
-    names = [e.NAME for e in effects]
-    twice = sorted({n for n in names if names.count(n) > 1})
-    if twice:
-        raise ContractError(f"effect names registered twice: {', '.join(twice)}")
-
-
-_check_all(EFFECTS)
 
 
 def register(module: ModuleType) -> None:
     """Add an effect module to the registry (checked first); see the module docstring."""
     global EFFECTS
-    _check_all((*EFFECTS, module))
+    check_registry((*EFFECTS, module), check_effect)
     EFFECTS = (*EFFECTS, module)
 
 
