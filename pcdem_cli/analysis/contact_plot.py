@@ -14,7 +14,8 @@ MN = 1.0e3  # N → mN
 
 
 def plot_contact(rec: ContactRecord, path: Path, title: str = "") -> None:
-    """Force-overlap (a), force-time (b) and the four Burger coefficients over time (c)."""
+    """Force-overlap (a), force-time (b) and the law's coefficients over time (c): those its
+    module declares (``COEFFICIENTS``: the Burger law's four, Kelvin-Voigt's two)."""
     fig, axes = plt.subplots(1, 3, figsize=(13.5, 4.0), constrained_layout=True)
     ax = axes[0]
     ax.plot(rec.overlap_m / MM, rec.force_N * MN, color="C0")
@@ -29,12 +30,10 @@ def plot_contact(rec: ContactRecord, path: Path, title: str = "") -> None:
     ax.set_ylabel("normal force F (mN)")
     ax.set_title("(b) force over time")
     ax = axes[2]
+    for name, values in rec.coefficients.items():
+        ax.plot(rec.time_s, values, "--" if name.startswith("eta") else "-",
+                label=_coefficient_label(name))
     if rec.coefficients:
-        c = rec.coefficients
-        ax.plot(rec.time_s, c["k_kn_N_per_m"], label="$k_{kn}$ (N/m)")
-        ax.plot(rec.time_s, c["k_mn_N_per_m"], label="$k_{mn}$ (N/m)")
-        ax.plot(rec.time_s, c["eta_kn_N_s_per_m"], "--", label=r"$\eta_{kn}$ (N·s/m)")
-        ax.plot(rec.time_s, c["eta_mn_N_s_per_m"], "--", label=r"$\eta_{mn}$ (N·s/m)")
         ax.legend(frameon=False)
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("coefficient = $V_u$·K·B")
@@ -43,6 +42,15 @@ def plot_contact(rec: ContactRecord, path: Path, title: str = "") -> None:
         fig.suptitle(title)
     fig.savefig(path, dpi=150)
     plt.close(fig)
+
+
+def _coefficient_label(column: str) -> str:
+    """``k_kn_N_per_m`` -> "$k_{kn}$ (N/m)", ``eta_N_s_per_m`` -> "$\\eta$ (N·s/m)"."""
+    symbol, _, unit = column.partition("_N_")
+    name, _, index = symbol.partition("_")
+    tex = r"\eta" if name == "eta" else name
+    unit = "N·s/m" if unit == "s_per_m" else "N/m"
+    return f"${tex}_{{{index}}}$ ({unit})" if index else f"${tex}$ ({unit})"
 
 
 def plot_recovery(records: dict[str, ContactRecord], t_removed: float, path: Path) -> None:

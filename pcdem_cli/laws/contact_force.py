@@ -147,6 +147,28 @@ def _law_force(law, c, params, hist):
 
 
 @njit(cache=True, **INLINE)
+def _law_sizes(law):
+    """(parameters, history slots) of law ``law``: where its effect blocks start."""
+    if law == 0:
+        return _SIZES[0]
+    if N_LAWS > 1 and law == 1:
+        return _SIZES[1]
+    if N_LAWS > 2 and law == 2:
+        return _SIZES[2]
+    if N_LAWS > 3 and law == 3:
+        return _SIZES[3]
+    if N_LAWS > 4 and law == 4:
+        return _SIZES[4]
+    if N_LAWS > 5 and law == 5:
+        return _SIZES[5]
+    if N_LAWS > 6 and law == 6:
+        return _SIZES[6]
+    if N_LAWS > 7 and law == 7:
+        return _SIZES[7]
+    return 0, 0
+
+
+@njit(cache=True, **INLINE)
 def contact_force(law, c, params, hist):
     """(fn, ftx, fty, ftz, mx, my, mz) of contact ``c`` (``contract.Contact``) under law id
     ``law``, its effects added (the rules of the module docstring); ``hist`` is updated."""
@@ -154,7 +176,7 @@ def contact_force(law, c, params, hist):
     if hist[0] == 0.0:
         hist[:] = 0.0  # a forgotten contact restarts from a clean row
         return fn, ftx, fty, ftz, 0.0, 0.0, 0.0
-    n_params, n_hist = _SIZES[law]
+    n_params, n_hist = _law_sizes(law)
     if params.shape[0] > n_params:
         return chain.apply_effects(c, (fn, ftx, fty, ftz, 0.0, 0.0, 0.0),
                                    params[n_params + 1:], hist[n_hist:])
