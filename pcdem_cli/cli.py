@@ -2,17 +2,21 @@
 
 Each command lives in its own module under ``pcdem_cli/commands/`` and exposes
 ``register(app)``; this file only discovers them, so adding a command never edits it.
-User mistakes (bad configs, bad data files) raise ``UserError`` and end with exit code 2 and
-one line per problem on stderr, never a traceback.
+User mistakes (bad configs, bad data files, an output path that cannot be written) raise
+``UserError`` and end with exit code 2 and one line per problem on stderr, never a
+traceback; so does a disk that fills up while pcdem writes. Ctrl-C and SIGTERM end the work
+at its next safe point (``interrupt``) with one line saying what is kept, and exit 130 or 143.
 """
 
+import errno
 import importlib
 import pkgutil
 import sys
 
+import click
 import typer
 
-from . import commands, jit
+from . import commands, interrupt, jit
 from .errors import UserError
 
 app = typer.Typer(
@@ -35,9 +39,41 @@ _register_commands()
 
 def main() -> None:
     jit.prepare()  # before any compiled kernel runs: stale cache cleared, threading layer chosen
+    with interrupt.signals_interrupt():
+        sys.exit(_run())
+
+
+def _run() -> int:
+    """The command's exit code; every way it can end is one line or more on stderr."""
     try:
-        app()
+        code = app(standalone_mode=False)
     except UserError as err:
-        for line in err.lines:
-            typer.echo(line, err=True)
-        sys.exit(2)
+        return _lines(err.lines, 2)
+    except interrupt.Stopped as err:
+        return _lines(err.lines, err.exit_code)
+    except click.exceptions.Abort as err:  # click's form of a KeyboardInterrupt
+        return _interrupted(err.__cause__)
+    except KeyboardInterrupt as err:
+        return _interrupted(err)
+    except click.ClickException as err:
+        err.show()
+        return err.exit_code
+    except OSError as err:
+        if err.errno != errno.ENOSPC and "No space left on device" not in str(err):
+            raise
+        return _lines(f"pcdem: the disk is full ({err}); what was written before is kept; "
+                      "free some space and run the command again", 2)
+    return code if isinstance(code, int) else 0
+
+
+def _interrupted(err: BaseException | None) -> int:
+    stop = interrupt.interrupted(err)
+    command = " ".join(sys.argv[1:2]) or "pcdem"
+    return _lines(f"pcdem {command}: interrupted by {stop.name} before it finished; what it had "
+                  "written is kept where it was; run the same command again", stop.exit_code)
+
+
+def _lines(lines, code: int) -> int:
+    for line in [lines] if isinstance(lines, str) else lines:
+        typer.echo(line, err=True)
+    return code

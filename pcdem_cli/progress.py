@@ -1,24 +1,28 @@
 """One-line progress display for long work: stage, simulated time, rate, ETA.
 
 Writes to stderr (stdout stays for results such as ``--json``), redraws at most every
-``interval_s`` of wall time, and prints a plain line per update when stderr is not a terminal
-(log files then read well). Callers report the fraction done; the ETA extrapolates the rate
-since the stage began.
+``interval_s`` of wall time on a terminal; when stderr is not a terminal (a log file, a batch
+job's output) it prints a plain line at most every ``LOG_INTERVAL_S`` and one at the end of
+each stage, so logs read well and stay short. Callers report the fraction done; the ETA
+extrapolates the rate since the stage began.
 """
 
 import sys
 import time
 from typing import TextIO
 
+#: seconds between two progress lines in a log (stderr not a terminal)
+LOG_INTERVAL_S = 10.0
+
 
 class Progress:
     def __init__(self, stage: str, stream: TextIO | None = None, interval_s: float = 0.5):
         self.stage = stage
         self.stream = stream if stream is not None else sys.stderr
-        self.interval_s = interval_s
+        self.tty = self.stream.isatty()
+        self.interval_s = interval_s if self.tty else max(interval_s, LOG_INTERVAL_S)
         self.start = time.perf_counter()
         self.last = -float("inf")
-        self.tty = self.stream.isatty()
 
     def update(self, fraction: float, steps: int = 0, **fields: str | float) -> None:
         """``fraction`` of the stage done (0-1), ``steps`` taken so far, extra fields to show."""

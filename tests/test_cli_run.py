@@ -15,6 +15,7 @@ import yaml
 from typer.testing import CliRunner
 
 from pcdem_cli import cli
+from pcdem_cli.commands import run as run_command
 from pcdem_cli.config import load_config
 from tests.conftest import pcdem_main
 from tests.protocols.conftest import BASE, SEED, SMALL, small_config
@@ -58,14 +59,17 @@ def test_run_exits_0_and_writes_the_run_folder(cli_run, small_yaml):
         assert "compaction" in h5[f"seed_{SEED}"]
 
 
-def test_run_prints_the_headline_figures_and_the_numerics(cli_run):
+def test_run_prints_the_headline_figures_and_the_numerics_only_when_asked(cli_run):
     result, out = cli_run
     lines = result.stdout.strip().splitlines()
     summary = json.loads((out / "summary.json").read_text())
+    assert len(lines) == 2  # the numerics are in summary.json and report.md
     assert lines[0].startswith("G0.22 small: 1 specimen(s), ")
     assert f"(stop: {summary['stop_reason']})" in lines[0]
     assert lines[1].startswith(f"wrote {out}/summary.json")
-    assert json.loads(lines[-1])["numerics"] == summary["numerics"]
+    assert "## Numerics" in (out / "report.md").read_text()
+    verbose = run_command._human(summary, out, verbose=True).splitlines()
+    assert verbose[:2] == lines and json.loads(verbose[-1])["numerics"] == summary["numerics"]
 
 
 def test_run_with_an_unknown_law_exits_2_with_one_line(monkeypatch, capsys, small_yaml,

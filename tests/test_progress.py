@@ -27,3 +27,22 @@ def test_updates_are_throttled_but_the_last_one_always_shows():
 def test_format_seconds():
     assert format_seconds(59.4) == "0:59"
     assert format_seconds(3725) == "1:02:05"
+
+
+def test_a_log_file_gets_a_line_every_log_interval_and_the_end_of_each_stage(monkeypatch):
+    """Not a terminal: at most one line per LOG_INTERVAL_S of wall time, whatever the caller
+    asks, and always the stage's last one."""
+    from pcdem_cli import progress
+
+    clock = [0.0]
+    monkeypatch.setattr(progress.time, "perf_counter", lambda: clock[0])
+    out = io.StringIO()  # isatty() is False, as for a log file
+    p = Progress("compaction", stream=out, interval_s=0.5)
+    for k in range(1, 60):  # an update every second for a minute
+        clock[0] = float(k)
+        p.update(k / 100.0)
+    p.update(1.0)
+    lines = out.getvalue().splitlines()
+    # the first update, then one every 10 s (11, 21, ..., 51), then the end
+    assert len(lines) == 1 + 5 + 1
+    assert "100.0 %" in lines[-1] and "\r" not in out.getvalue()

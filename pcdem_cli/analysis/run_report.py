@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..io.run_file import read_provenance, read_series  # noqa: E402
+from ..io.run_file import read_provenance, read_series, recorded  # noqa: E402
 from ..io.tables import markdown, write_csv  # noqa: E402
 from ..measure.plate_record import (  # noqa: E402
     REPORTED_STRAINS,
@@ -31,15 +31,38 @@ from .envelope import Ensemble, ensemble  # noqa: E402
 from .validation import validation_rows  # noqa: E402
 
 
+class PartialRun(Exception):
+    """A run folder none of whose specimens finished (an interrupted run): ``lines`` say what
+    each one holds."""
+
+    def __init__(self, lines: list[str]):
+        self.lines = lines
+        super().__init__("\n".join(lines))
+
+
+def partial_line(specimen: Path) -> str:
+    """What the run file of a specimen that did not finish holds, in one line."""
+    held = recorded(specimen / "run.h5")
+    if held["stage"] is None:
+        return f"{specimen}/run.h5: partial ({held['status']}), nothing recorded yet"
+    return (f"{specimen}/run.h5: partial ({held['status']}): stopped in the "
+            f"{held['stage'].replace('_', '-')} after {held['samples']} samples, "
+            f"{held['stage_time_s']:.2f} s of simulated time; no curve to report")
+
+
 class RunFolder:
-    """The specimens of a run folder, in seed order."""
+    """The finished specimens of a run folder, in seed order (``partial``: those that did not
+    finish but left a run file)."""
 
     def __init__(self, out_dir: Path):
         self.out_dir = Path(out_dir)
         dirs = sorted((self.out_dir / "specimens").glob("seed_*"),
                       key=lambda p: int(p.name.split("_")[1]))
         self.dirs = [d for d in dirs if (d / "summary.json").is_file()]
+        self.partial = [d for d in dirs if d not in self.dirs and (d / "run.h5").is_file()]
         if not self.dirs:
+            if self.partial:
+                raise PartialRun([partial_line(d) for d in self.partial])
             raise FileNotFoundError(f"{self.out_dir}: no finished specimen (specimens/seed_*/"
                                     "summary.json); is this a pcdem run folder?")
         self.summaries = [json.loads((d / "summary.json").read_text()) for d in self.dirs]
@@ -142,6 +165,7 @@ def run_summary(run: RunFolder, ens: Ensemble | None) -> dict:
                                          "stress_at_strain", "quasi_static", "wall_time_s")}
                       for x in s],
         "versions": s[0]["versions"],
+        "partial_specimens": [partial_line(d) for d in run.partial],
     }
 
 

@@ -4,6 +4,8 @@ from pathlib import Path
 
 import typer
 
+from ..io.output_dir import TABLES_FREE_BYTES, check_output_dir
+
 calibrate_app = typer.Typer(help="Calibrate the contact law.", no_args_is_help=True)
 
 
@@ -30,6 +32,7 @@ def shyshko(
     from ..data import shyshko_reference_csv
     from ..io.two_sphere_csv import read_two_sphere
 
+    check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
     label = "reference" if data is None else str(data)
     measured = read_two_sphere(shyshko_reference_csv() if data is None else data)
     setup = TwoSphereSetup(

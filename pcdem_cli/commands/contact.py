@@ -4,6 +4,8 @@ from pathlib import Path
 
 import typer
 
+from ..io.output_dir import TABLES_FREE_BYTES, check_output_dir
+
 
 def register(app: typer.Typer) -> None:
     @app.command("contact")
@@ -16,6 +18,7 @@ def register(app: typer.Typer) -> None:
         from ..analysis.contact_plot import plot_contact
         from ..protocols.contact_test import run_contact_test
 
+        check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
         cfg, rec = run_contact_test(config, history)
         out.mkdir(parents=True, exist_ok=True)
         rec.to_csv(out / "contact.csv")

@@ -4,6 +4,8 @@ from pathlib import Path
 
 import typer
 
+from ..io.output_dir import TABLES_FREE_BYTES, check_output_dir
+
 diagnose_app = typer.Typer(help="Find what the model is missing.", no_args_is_help=True)
 
 
@@ -33,6 +35,7 @@ def shyshko(
     from ..diagnose.shyshko import choose_speeds, diagnose_shyshko
     from ..io.two_sphere_csv import read_two_sphere
 
+    check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
     label = "the shipped reference (squeeze flow)" if data is None else str(data)
     measured = read_two_sphere(shyshko_reference_csv() if data is None else data)
     fit, held = choose_speeds(measured, fit_speeds or None)  # a bad choice fails before work
@@ -80,6 +83,7 @@ def compaction(
     from ..errors import UserError
     from .report import read_measured_or_fail
 
+    check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
     cfg = load_config(config)
     unknown = [e for e in effects if e not in SPECIMEN]
     if unknown:

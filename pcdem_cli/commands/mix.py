@@ -7,6 +7,7 @@ import typer
 
 from ..analysis.grading_plot import plot_grading
 from ..config import load_config
+from ..io.output_dir import TABLES_FREE_BYTES, check_output_dir
 from ..io.tables import markdown, write_csv
 from ..mix import build_population
 from ..mix.summary import class_rows, population_summary
@@ -36,6 +37,8 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Print the size classes, paste layer and particle counts of a mix."""
         cfg = load_config(config)
+        if out is not None:
+            check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
         pop = build_population(cfg)
         summary = {**population_summary(pop), "provenance": provenance(cfg, str(config))}
         if out is not None:

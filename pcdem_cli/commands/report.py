@@ -4,9 +4,10 @@ from pathlib import Path
 
 import typer
 
-from ..analysis.run_report import write_report
+from ..analysis.run_report import PartialRun, write_report
 from ..errors import UserError
 from ..io.compaction_csv import read_measured
+from ..io.output_dir import TABLES_FREE_BYTES, check_output_dir
 
 
 def read_measured_or_fail(path: Path):
@@ -31,10 +32,20 @@ def register(app: typer.Typer) -> None:
                                              "curves, one CSV per specimen"),
     ) -> None:
         """Redraw the plots, tables and report.md of a run, optionally over measured data."""
+        if not run_dir.is_dir():
+            raise UserError(f"{run_dir}: not a folder; give the folder `pcdem run` wrote")
+        check_output_dir(run_dir, "RUN_DIR", TABLES_FREE_BYTES)  # report writes into it
         meas = read_measured_or_fail(measured) if measured is not None else None
         try:
             summary = write_report(run_dir, meas, str(measured) if measured else "")
         except FileNotFoundError as err:
             raise UserError(str(err)) from None
+        except PartialRun as partial:  # an interrupted run: what it holds, not an error
+            typer.echo(f"{run_dir}: a partial run, no specimen finished:")
+            for line in partial.lines:
+                typer.echo(f"  {line}")
+            return
         typer.echo(f"{summary['mix']}: wrote {run_dir}/report.md, summary.json, curves.csv, "
                    "validation.md, stress_strain.png, specimen_state.png")
+        for line in summary["partial_specimens"]:
+            typer.echo(f"  not in the report: {line}")

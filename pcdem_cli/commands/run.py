@@ -10,9 +10,12 @@ from ..analysis.run_report import write_report
 from ..config import load_config
 from ..engine.numerics import EngineHealthError
 from ..errors import UserError
+from ..interrupt import Stopped, interrupted
+from ..io.output_dir import check_output_dir
+from ..io.run_file import recorded
 from ..laws import registry
 from ..protocols.specimen.convergence import check_convergence, verdict
-from ..protocols.specimen.ensemble import run_specimens
+from ..protocols.specimen.ensemble import run_specimens, specimen_dir
 from .report import read_measured_or_fail
 
 #: the laws a specimen can use: those with a paste layer (Hooke, the benchmark's law, has none)
@@ -43,6 +46,8 @@ def register(app: typer.Typer) -> None:
                                          "half the time step and half the inertia scaling and "
                                          "report the change of the curve"),
         quiet: bool = typer.Option(False, "--quiet", help="no progress display"),
+        verbose: bool = typer.Option(False, "--verbose", help="also print the numerics used "
+                                     "(they are in summary.json and report.md in any case)"),
     ) -> None:
         """Simulate specimens of a mix and compare their curve with the paper's test method."""
         cfg = load_config(config)
@@ -52,20 +57,25 @@ def register(app: typer.Typer) -> None:
                                 f"{', '.join(SPECIMEN_LAWS)}")
         if law is not None:
             cfg = cfg.model_copy(update={"contact": cfg.contact.model_copy(update={"law": law})})
-        out = out if out is not None else Path("results") / config.stem
+        out = check_output_dir(out if out is not None else Path("results") / config.stem)
         meas = read_measured_or_fail(measured) if measured is not None else None
         threads = threads or cfg.numerics.threads
         if threads is not None:
             numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+        seed_list = specimen_seeds(cfg, seeds)
         try:
-            run_specimens(cfg, specimen_seeds(cfg, seeds), out, str(config),
+            run_specimens(cfg, seed_list, out, str(config),
                           quiet=quiet, compare_laws=tuple(compare_law))
             summary = write_report(out, meas, str(measured) if measured else "")
             checked = check_convergence(cfg, out, str(config), quiet=quiet) if convergence \
                 else None
         except EngineHealthError as err:
             raise UserError([f"{config}: the run stopped: {line}" for line in err.lines]) from None
-        typer.echo(_human(summary, out))
+        except KeyboardInterrupt as err:
+            stop = interrupted(err)
+            raise Stopped(interrupted_line(config, out, seed_list, stop), stop.exit_code) \
+                from None
+        typer.echo(_human(summary, out, verbose))
         if checked is not None:
             typer.echo(f"convergence ({out}/convergence.md): {verdict(checked)}")
 
@@ -77,7 +87,30 @@ def specimen_seeds(cfg, seeds: int | None) -> list[int]:
     return list(range(cfg.numerics.seed, cfg.numerics.seed + count))
 
 
-def _human(summary: dict, out: Path) -> str:
+def interrupted_line(config: Path, out: Path, seeds: list[int], stop) -> str:
+    """What an interrupted run was doing, what it kept and how to go on, in one line."""
+    where = []
+    for seed in seeds:
+        path = specimen_dir(out, seed) / "run.h5"
+        if (specimen_dir(out, seed) / "summary.json").is_file():
+            where.append(f"seed {seed} finished")
+            continue
+        try:
+            held = recorded(path) if path.is_file() else None
+        except UserError:
+            held = None
+        if held is None or held["stage"] is None:
+            where.append(f"seed {seed} not started")
+        else:
+            where.append(f"seed {seed} in the {held['stage'].replace('_', '-')} at "
+                         f"{held['stage_time_s']:.2f} s of simulated time")
+    return (f"{config}: interrupted by {stop.name}: {'; '.join(where)}; kept: "
+            f"{specimen_dir(out, '<s>')}/run.h5 (status \"interrupted\", every sample recorded "
+            f"reads back; `pcdem report {out}` lists it); the run's summary.json, curves.csv "
+            "and report were not written; run the same command again to start over")
+
+
+def _human(summary: dict, out: Path, verbose: bool = False) -> str:
     at = ", ".join(f"{k}: {'-' if v is None else f'{v:.3f}'}"
                    for k, v in summary["stress_at_strain"].items())
     return (f"{summary['mix']}: {len(summary['seeds'])} specimen(s), "
@@ -86,5 +119,5 @@ def _human(summary: dict, out: Path) -> str:
             f"max stress {summary['max_stress_MPa']:.3f} MPa at strain "
             f"{summary['final_strain']:.3f} (stop: {summary['stop_reason']}); "
             f"stress at strain [MPa] {at}; {summary['wall_time_s']:.0f} s\n"
-            f"wrote {out}/summary.json, run.h5, curves.csv, report.md, stress_strain.png\n"
-            + json.dumps({"numerics": summary["numerics"]}))
+            f"wrote {out}/summary.json, run.h5, curves.csv, report.md, stress_strain.png"
+            + ("\n" + json.dumps({"numerics": summary["numerics"]}) if verbose else ""))

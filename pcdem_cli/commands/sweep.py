@@ -5,6 +5,8 @@ from pathlib import Path
 
 import typer
 
+from ..interrupt import Stopped
+from ..io.output_dir import check_output_dir
 from ..io.tables import markdown
 from ..progress import format_seconds
 from ..sweep.run import SweepInterrupted, dry_run_rows, human_outcome, load_sweep, run_sweep
@@ -39,9 +41,9 @@ def register(app: typer.Typer) -> None:
                        f"{format_seconds(total / workers)} on {workers} worker(s) "
                        "(estimate good to a factor of two; docs/sweep.md)")
             return
+        check_output_dir(out)
         try:
             outcome = run_sweep(spec, out, workers, dask, quiet)
         except SweepInterrupted as stop:
-            typer.echo(f"{out}: {stop}", err=True)
-            raise typer.Exit(130) from None
+            raise Stopped(f"{out}: {stop}", stop.signal.exit_code) from None
         typer.echo(human_outcome(outcome, out))

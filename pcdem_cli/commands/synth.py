@@ -6,6 +6,7 @@ from pathlib import Path
 
 import typer
 
+from ..io.output_dir import TABLES_FREE_BYTES, check_output_dir
 from ..provenance import versions
 
 synth_app = typer.Typer(help="Write synthetic, measured-like data sets.", no_args_is_help=True)
@@ -37,6 +38,7 @@ def shyshko(
     from ..io.two_sphere_csv import write_two_sphere
     from ..synth.shyshko_reference import ReferenceRecipe, make_reference
 
+    check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
     if model not in ("squeeze_flow", "pcdem"):
         raise UserError(f"--model {model!r}: allowed squeeze_flow, pcdem")
     if effect or model == "pcdem":
@@ -79,6 +81,7 @@ def compaction(
     from ..synth.compaction_model import CompactionRecipe, make_compaction_data, write_processed
     from ..synth.two_sphere_model import parse_effects
 
+    check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
     cfg = load_config(config)
     recipe = CompactionRecipe(parse_effects(effect), specimens, first_seed, noise)
     curves = make_compaction_data(cfg, recipe, workers)

@@ -14,12 +14,14 @@ kill leaves a file whose recorded samples can be read; ``status`` says how it en
 """
 
 import json
+from contextlib import contextmanager
 from pathlib import Path
 
 import h5py
 import numpy as np
 import yaml
 
+from ..errors import UserError
 from ..provenance import config_hash, resolved_config, versions
 
 FORMAT = 1
@@ -83,9 +85,33 @@ class RunFile:
         return False
 
 
+class RunFileError(UserError):
+    """A run file that cannot be read: one line naming the file and what is unreadable."""
+
+
+@contextmanager
+def _open(path: Path):
+    """The run file for reading, or RunFileError (truncated, corrupted, not HDF5, missing)."""
+    try:
+        h5 = h5py.File(path, "r")
+    except (OSError, ValueError) as err:
+        raise RunFileError(f"{path}: cannot be read as a pcdem run file (HDF5): "
+                           f"{_reason(err)}") from None
+    try:
+        yield h5
+    except (OSError, KeyError, ValueError) as err:
+        raise RunFileError(f"{path}: unreadable part of the run file: {_reason(err)}") from None
+    finally:
+        h5.close()
+
+
+def _reason(err: Exception) -> str:
+    return str(err).split("(")[0].strip().rstrip(",") or type(err).__name__
+
+
 def read_series(path: Path, stage: str) -> dict[str, np.ndarray]:
     """Every series of ``stage``, truncated to the length all of them reached."""
-    with h5py.File(path, "r") as h5:
+    with _open(path) as h5:
         group = h5[f"{stage}/series"]
         data = {name: group[name][()] for name in group}
     n = min((v.size for v in data.values()), default=0)
@@ -93,7 +119,7 @@ def read_series(path: Path, stage: str) -> dict[str, np.ndarray]:
 
 
 def read_provenance(path: Path) -> dict:
-    with h5py.File(path, "r") as h5:
+    with _open(path) as h5:
         a = h5.attrs
         return {
             "config": yaml.safe_load(a["config_yaml"]),
@@ -103,3 +129,23 @@ def read_provenance(path: Path) -> dict:
             "numerics": json.loads(a["numerics_json"]),
             "status": a["status"],
         }
+
+
+def recorded(path: Path) -> dict:
+    """What a run file holds, for a run that may have been stopped: its ``status``, the
+    ``stage`` it reached (the one recorded last), that stage's simulated time ``stage_time_s``
+    and the ``samples`` recorded in it; ``stage`` None if nothing was recorded yet."""
+    with _open(path) as h5:
+        out = {"status": str(h5.attrs.get("status", "unknown")), "stage": None,
+               "stage_time_s": 0.0, "samples": 0}
+        latest = -1.0
+        for stage, group in h5.items():
+            series = group.get("series")
+            if series is None or "time_s" not in series or series["time_s"].shape[0] == 0:
+                continue
+            n = min(ds.shape[0] for ds in series.values())
+            if n and series["time_s"][n - 1] > latest:
+                latest = float(series["time_s"][n - 1])
+                out.update(stage=stage, samples=n,
+                           stage_time_s=float(series["stage_time_s"][n - 1]))
+        return out

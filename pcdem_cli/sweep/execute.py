@@ -5,14 +5,21 @@ The same code path serves local worker processes and a Dask cluster: both are dr
 folder ``<variant>/specimens/seed_<s>/`` in the shared output folder; ``summary.json`` there
 (written last) marks it done, ``error.json`` marks it failed. A re-run skips what is done and
 retries the rest, so a sweep killed midway continues where it stopped.
+
+A failing task never stops the others: an exception in the specimen is recorded in its
+``error.json``. A worker that dies (killed, out of memory) breaks a local pool: the pool stops
+the other workers, whose tasks record that they were interrupted (``interrupted.json``) as
+they close their files. Those are run again in a fresh pool; the task without that mark is
+the one whose worker died, and its ``error.json`` says so.
 """
 
 import json
 import shutil
-import signal
 import traceback
+from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, wait
-from contextlib import contextmanager
+from concurrent.futures.process import BrokenProcessPool
+from contextlib import ExitStack, contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -27,6 +34,7 @@ from ..worker_pool import worker_pool
 
 CONFIG_FILE = "config.yaml"  # the variant's resolved config, `pcdem run` reads it as it is
 ERROR_FILE = "error.json"
+INTERRUPTED_FILE = "interrupted.json"  # an attempt stopped by a signal: redone, not failed
 DONE, FAILED, MISSING = "done", "failed", "missing"
 
 
@@ -55,7 +63,6 @@ def run_task(config: dict, seed: int, variant_dir: str) -> str:
     out = specimen_dir(Path(variant_dir), seed)
     if out.exists():  # what an interrupted or failed attempt left
         shutil.rmtree(out)
-    previous = _interruptible()
     try:
         run_specimen(MixConfig.model_validate(config), seed, out,
                      str(Path(variant_dir) / CONFIG_FILE))
@@ -64,8 +71,11 @@ def run_task(config: dict, seed: int, variant_dir: str) -> str:
         _record_failure(out, seed, "the run stopped: " + "; ".join(err.lines), "")
     except Exception as err:  # noqa: BLE001 - one variant's crash must not stop the others
         _record_failure(out, seed, f"{type(err).__name__}: {err}", traceback.format_exc())
-    finally:
-        _restore(previous)
+    except KeyboardInterrupt as err:  # a signal: what was recorded is closed; say so, go on
+        out.mkdir(parents=True, exist_ok=True)
+        (out / INTERRUPTED_FILE).write_text(json.dumps({"seed": seed, "signal": str(err)})
+                                            + "\n", encoding="utf-8")
+        raise
     return FAILED
 
 
@@ -75,29 +85,13 @@ def _record_failure(out: Path, seed: int, message: str, trace: str) -> None:
     (out / ERROR_FILE).write_text(text + "\n", encoding="utf-8")
 
 
-def _ignore_interrupt() -> None:
-    """Initializer of local workers: an idle worker ignores Ctrl-C (the sweep handles it)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _interruptible():
-    """A busy worker stops its specimen on Ctrl-C (its folder is redone on the next run)."""
-    try:
-        return signal.signal(signal.SIGINT, signal.default_int_handler)
-    except ValueError:  # not the main thread (an in-process Dask worker): nothing to change
-        return None
-
-
-def _restore(previous) -> None:
-    if previous is not None:
-        signal.signal(signal.SIGINT, previous)
-
-
 @dataclass
 class Pool:
-    executor: object  # a concurrent.futures.Executor
+    executor: object  # what ``submit`` goes to: a WorkerPool, or a Dask executor
     slots: int  # tasks that run at once
     description: str
+    #: a fresh local pool after a worker died (None: the cluster replaces its own workers)
+    restart: Callable[[], object] | None = None
 
 
 def require_dask():
@@ -114,8 +108,11 @@ def require_dask():
 def open_pool(workers: int, dask: str | None = None):
     """Local worker processes, or a Dask cluster (``dask``: scheduler address or 'local')."""
     if dask is None:
-        with worker_pool(workers, initializer=_ignore_interrupt) as pool:
-            yield Pool(pool, workers, f"{workers} local worker process(es)")
+        with ExitStack() as pools:
+            def fresh():
+                return pools.enter_context(worker_pool(workers))
+
+            yield Pool(fresh(), workers, f"{workers} local worker process(es)", fresh)
         return
     Client, LocalCluster = require_dask()
     cluster = None
@@ -139,30 +136,40 @@ def open_pool(workers: int, dask: str | None = None):
             cluster.close()
 
 
+def _submit(pool: Pool, task: Task):
+    return pool.executor.submit(run_task, task.config, task.seed, str(task.variant_dir))
+
+
 def execute(tasks: list[Task], pool: Pool, on_update=None) -> dict[Task, str]:
     """Run every task; returns its status. At most ``pool.slots`` tasks are submitted at a
-    time, so on Ctrl-C nothing waits in a queue: the running ones stop, the rest never start
-    (KeyboardInterrupt is re-raised)."""
-    waiting = iter(tasks)
+    time, so on an interruption nothing waits in a queue: the running ones stop, the rest
+    never start (the KeyboardInterrupt is re-raised)."""
+    waiting = list(reversed(tasks))  # the next task is popped from the end
     in_flight: dict = {}
     status: dict[Task, str] = {}
-
-    def submit_next() -> None:
-        task = next(waiting, None)
-        if task is not None:
-            future = pool.executor.submit(run_task, task.config, task.seed,
-                                          str(task.variant_dir))
-            in_flight[future] = task
-
     try:
-        for _ in range(pool.slots):
-            submit_next()
-        while in_flight:
+        while waiting or in_flight:
+            while waiting and len(in_flight) < pool.slots:
+                task = waiting.pop()
+                in_flight[_submit(pool, task)] = task
             finished, _ = wait(in_flight, return_when=FIRST_COMPLETED)
+            if pool.restart is not None and any(_broke(f) for f in finished):
+                wait(in_flight)  # every future of a broken pool ends at once
+                done = {f: t for f, t in in_flight.items() if not _broke(f)}
+                lost = [t for f, t in in_flight.items() if _broke(f)]
+                in_flight.clear()
+                status.update({t: _outcome(f, t) for f, t in done.items()})
+                pool.executor.close()  # its workers have closed their files
+                pool.executor = pool.restart()
+                for task in lost:
+                    if _was_interrupted(task):  # stopped by the broken pool: again
+                        waiting.append(task)
+                    else:
+                        status[task] = _worker_died(task)
             for future in finished:
-                task = in_flight.pop(future)
-                status[task] = _outcome(future, task)
-                submit_next()
+                if future in in_flight:
+                    task = in_flight.pop(future)
+                    status[task] = _outcome(future, task)
             if on_update is not None:
                 on_update(status, len(tasks))
     except KeyboardInterrupt:
@@ -172,10 +179,25 @@ def execute(tasks: list[Task], pool: Pool, on_update=None) -> dict[Task, str]:
     return status
 
 
+def _broke(future) -> bool:
+    return future.done() and isinstance(future.exception(), BrokenProcessPool)
+
+
+def _was_interrupted(task: Task) -> bool:
+    return (specimen_dir(task.variant_dir, task.seed) / INTERRUPTED_FILE).is_file()
+
+
+def _worker_died(task: Task) -> str:
+    _record_failure(specimen_dir(task.variant_dir, task.seed), task.seed,
+                    "the worker process running this specimen died (killed by a signal, or "
+                    "out of memory)", "")
+    return FAILED
+
+
 def _outcome(future, task: Task) -> str:
     try:
         return future.result()
-    except Exception as err:  # noqa: BLE001 - the worker process itself died
+    except Exception as err:  # noqa: BLE001 - the worker process itself died (Dask)
         _record_failure(specimen_dir(task.variant_dir, task.seed), task.seed,
                         f"the worker died: {type(err).__name__}: {err}", "")
         return FAILED

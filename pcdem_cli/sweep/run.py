@@ -16,6 +16,7 @@ import yaml
 
 from ..analysis.run_report import write_report
 from ..config.loader import load_model
+from ..interrupt import Interrupted, interrupted
 from ..progress import Progress, format_seconds
 from ..protocols.specimen.ensemble import link_specimens
 from ..provenance import versions
@@ -85,10 +86,11 @@ def run_sweep(spec_path: Path, out_dir: Path, workers: int, dask: str | None = N
         progress = None if quiet else _SweepProgress(total, total - len(tasks))
         try:
             status = _execute(tasks, pool, workers, dask, progress)
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as err:
             rows = seed_rows(spec, variants, vdir)
             write_tables(out_dir, spec, rows, title)
-            raise SweepInterrupted(sum(r["status"] == DONE for r in rows), total) from None
+            raise SweepInterrupted(sum(r["status"] == DONE for r in rows), total,
+                                   interrupted(err)) from None
         finally:
             if progress is not None:
                 progress.done()
@@ -99,10 +101,14 @@ def run_sweep(spec_path: Path, out_dir: Path, workers: int, dask: str | None = N
 
 
 class SweepInterrupted(Exception):
-    def __init__(self, done: int, total: int):
+    """The sweep was stopped by a signal; its tables list what was finished."""
+
+    def __init__(self, done: int, total: int, signal: Interrupted | None = None):
         self.done, self.total = done, total
-        super().__init__(f"interrupted: {done} of {total} specimens finished (sweep.csv lists "
-                         "them); run the same command again to continue")
+        self.signal = signal or Interrupted()
+        super().__init__(f"interrupted by {self.signal.name}: {done} of {total} specimens "
+                         "finished (sweep.csv lists them); run the same command again to "
+                         "continue")
 
 
 def _execute(tasks, pool, workers, dask, progress):

@@ -158,7 +158,7 @@ def test_ctrl_c_stops_the_sweep_and_the_next_run_finishes_it(spec_path, tmp_path
     os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C reaches the whole foreground group
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err
-    assert "interrupted:" in err and "run the same command again to continue" in err
+    assert "interrupted by SIGINT:" in err and "run the same command again to continue" in err
     assert "Traceback" not in err
     finished = len(summaries(out))
     assert 1 <= finished < 4
