@@ -11,7 +11,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .. import jit
+from .. import interrupt, jit
 from ..laws import burger, contact_force
 from ..laws.contract import Contact
 
@@ -30,6 +30,7 @@ def burger_response(time, overlap, r, t, params, effects=None):
     (``laws.effects.registry.pack_effects``), none by default.
     """
     jit.prepare()
+    interrupt.check()  # the fits call this thousands of times: a safe point to stop
     row = params if effects is None else np.concatenate([params, [1.0], effects])
     width = contact_force.history_width(burger.NAME, row)
     return _response(contact_force.law_id(burger.NAME), time, overlap, r, t, row, width)

@@ -10,7 +10,7 @@ No I/O and no printing happen here; protocols decide what to record.
 import numba
 import numpy as np
 
-from .. import jit
+from .. import interrupt, jit
 from ..laws import contact_force
 from . import neighbors
 from .forces import largest_overlap_fraction
@@ -113,6 +113,7 @@ class Simulation:
         left = int(n_steps)
         next_check = self.check_every - self.step_count % self.check_every
         while left > 0:
+            interrupt.check()  # a signal received stops the run here, between two chunks
             chunk = min(left, next_check)
             done, stale = self._run_chunk(chunk)
             left -= done

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import interrupt
 from ..config.geometry import GeometryConfig
 from ..mix.population import Population
 
@@ -46,6 +47,7 @@ def place_population(pop: Population, geometry: GeometryConfig, rng: np.random.G
     grid = _Grid(2.0 * float(radii.max()))
     positions = np.empty((radii.size, 3))
     for k, r in enumerate(radii):
+        interrupt.check()  # a safe point: thousands of particles take seconds
         positions[k] = _place_one(r, region, grid, positions, radii, rng)
         grid.add(k, positions[k])
     return Placement(positions, core, paste, classes)

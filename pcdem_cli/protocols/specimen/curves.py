@@ -9,6 +9,7 @@ import os
 
 import numba
 
+from ... import interrupt
 from ...config.mix import MixConfig
 from ...engine.numerics import EngineHealthError
 from ...measure.plate_record import press_test, simulated_curve
@@ -22,6 +23,11 @@ from .stage import RunContext
 
 def specimen_curve(cfg: MixConfig, seed: int) -> StressStrain:
     """Deposit, strike off and compact one specimen; its curve as the test method gives it."""
+    with interrupt.deferred():
+        return _specimen_curve(cfg, seed)
+
+
+def _specimen_curve(cfg: MixConfig, seed: int) -> StressStrain:
     pop, numerics, _, sim = prepare(cfg, seed)
     record = MemoryRecord()
     ctx = RunContext(sim, cfg, numerics, record)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ... import interrupt
 from ...config.mix import MixConfig
 from ...io.run_file import RunFile, read_series
 from ...io.xdmf import write_xdmf
@@ -59,7 +60,13 @@ def comparison_stage(law: str) -> str:
 def run_specimen(cfg: MixConfig, seed: int, out_dir: Path, config_path: str = "",
                  progress=None, compare_laws: tuple[str, ...] = ()) -> dict:
     """One specimen; ``compare_laws``: also compact the same struck-off specimen with each of
-    these laws (recorded as stage ``compaction_<law>``)."""
+    these laws (recorded as stage ``compaction_<law>``). A signal stops it at the next safe
+    point (``interrupt.deferred``), its run file closed as "interrupted"."""
+    with interrupt.deferred():
+        return _run_specimen(cfg, seed, out_dir, config_path, progress, compare_laws)
+
+
+def _run_specimen(cfg, seed, out_dir, config_path, progress, compare_laws) -> dict:
     started = time.perf_counter()
     out_dir.mkdir(parents=True, exist_ok=True)
     pop, numerics, placement, sim = prepare(cfg, seed)
