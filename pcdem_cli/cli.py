@@ -63,14 +63,23 @@ def _run() -> int:
             raise
         return _lines(f"pcdem: the disk is full ({err}); what was written before is kept; "
                       "free some space and run the command again", 2)
+    if code == TYPER_INTERRUPTED and interrupt.pending():  # typer turned it into exit 130
+        return _interrupted(interrupt.Interrupted(interrupt.pending()))
     return code if isinstance(code, int) else 0
 
 
+#: the exit code typer returns, silently, for a KeyboardInterrupt in a command
+TYPER_INTERRUPTED = 130
+
+
 def _interrupted(err: BaseException | None) -> int:
+    """The line of a command that has no account of its own (``run`` and ``sweep`` have one):
+    those write their outputs when they finish, so nothing of this invocation was written."""
     stop = interrupt.interrupted(err)
-    command = " ".join(sys.argv[1:2]) or "pcdem"
-    return _lines(f"pcdem {command}: interrupted by {stop.name} before it finished; what it had "
-                  "written is kept where it was; run the same command again", stop.exit_code)
+    command = " ".join(a for a in sys.argv[1:3] if not a.startswith("-")) or "pcdem"
+    return _lines(f"pcdem {command}: interrupted by {stop.name} before it wrote its outputs "
+                  "(they are written when it finishes); run the same command again",
+                  stop.exit_code)
 
 
 def _lines(lines, code: int) -> int:

@@ -67,6 +67,11 @@ def on_signal(signum, frame) -> None:
         raise Interrupted(signum)
 
 
+def pending() -> int:
+    """The signal received (0: none)."""
+    return _pending
+
+
 def check() -> None:
     """Raise ``Interrupted`` if a signal was received."""
     if _pending:

@@ -216,19 +216,33 @@ def _specimen_files(out: Path):
     return sorted(out.glob("variants/*/specimens/seed_*/run.h5"))
 
 
-def test_sigterm_during_a_two_worker_sweep_leaves_no_worker(tmp_path, slow_sweep):
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_during_a_two_worker_sweep_leaves_no_worker(tmp_path, slow_sweep, signum):
     tag = uuid.uuid4().hex
     out = tmp_path / "sweep"
     proc = _start(["sweep", slow_sweep, "--out", out, "--workers", 2, "--quiet"], tag)
     deadline = time.monotonic() + 120
     while len(_specimen_files(out)) < 2 and time.monotonic() < deadline:
         time.sleep(0.05)
+    proc.send_signal(signum)  # to the parent alone, as a scheduler or `kill` sends it
+    _, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 128 + signum, stderr
+    lines = stderr.strip().splitlines()
+    assert len(lines) == 1 and f"interrupted by {signal.Signals(signum).name}" in lines[0]
+    assert "run the same command again to continue" in lines[0]
+    assert _no_process_left(tag) == []
+
+
+def test_a_signal_during_a_calibration_is_one_line(tmp_path):
+    tag = uuid.uuid4().hex
+    proc = _start(["calibrate", "shyshko", "--out", tmp_path / "cal", "--starts", 64], tag)
+    time.sleep(4.0)  # into the fits
     proc.send_signal(signal.SIGTERM)
     _, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 143, stderr
-    lines = stderr.strip().splitlines()
-    assert len(lines) == 1 and "interrupted by SIGTERM" in lines[0], stderr
-    assert "run the same command again to continue" in lines[0]
+    lines = [line for line in stderr.strip().splitlines() if line]
+    assert lines == ["pcdem calibrate shyshko: interrupted by SIGTERM before it wrote its "
+                     "outputs (they are written when it finishes); run the same command again"]
     assert _no_process_left(tag) == []
 
 
