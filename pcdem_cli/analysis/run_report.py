@@ -10,14 +10,13 @@ max and every specimen on one strain grid), ``validation.csv``/``.md``, the figu
 import json
 from pathlib import Path
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..io.run_file import read_provenance, read_series, recorded  # noqa: E402
+from ..io.run_file import read_provenance, read_series, recorded, stages  # noqa: E402
 from ..io.tables import markdown, write_csv  # noqa: E402
 from ..measure.plate_record import (  # noqa: E402
     REPORTED_STRAINS,
@@ -80,8 +79,7 @@ class RunFolder:
 
 
 def _comparison_stages(path: Path) -> list[str]:
-    with h5py.File(path, "r") as h5:
-        return sorted(k for k in h5 if k.startswith("compaction_"))
+    return [k for k in stages(path) if k.startswith("compaction_")]
 
 
 def _ensemble_or_none(curves: list[StressStrain]) -> Ensemble | None:

@@ -131,6 +131,12 @@ def read_provenance(path: Path) -> dict:
         }
 
 
+def stages(path: Path) -> list[str]:
+    """The stages a run file recorded, by name."""
+    with _open(path) as h5:
+        return sorted(h5)
+
+
 def recorded(path: Path) -> dict:
     """What a run file holds, for a run that may have been stopped: its ``status``, the
     ``stage`` it reached (the one recorded last), that stage's simulated time ``stage_time_s``
