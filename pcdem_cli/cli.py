@@ -13,7 +13,6 @@ import importlib
 import pkgutil
 import sys
 
-import click
 import typer
 
 from . import commands, interrupt, jit
@@ -46,29 +45,28 @@ def main() -> None:
 def _run() -> int:
     """The command's exit code; every way it can end is one line or more on stderr."""
     try:
-        code = app(standalone_mode=False)
+        app()  # typer answers usage errors and --help itself, and always ends in SystemExit
+    except SystemExit as done:
+        if done.code == TYPER_INTERRUPTED and interrupt.pending():  # typer's silent 130
+            return _interrupted(interrupt.Interrupted(interrupt.pending()))
+        if isinstance(done.code, str):
+            return _lines(done.code, 1)
+        return done.code or 0
     except UserError as err:
         return _lines(err.lines, 2)
     except interrupt.Stopped as err:
         return _lines(err.lines, err.exit_code)
-    except click.exceptions.Abort as err:  # click's form of a KeyboardInterrupt
-        return _interrupted(err.__cause__)
-    except KeyboardInterrupt as err:
+    except KeyboardInterrupt as err:  # outside a command (typer turns those into exit 130)
         return _interrupted(err)
-    except click.ClickException as err:
-        err.show()
-        return err.exit_code
     except OSError as err:
         if err.errno != errno.ENOSPC and "No space left on device" not in str(err):
             raise
         return _lines(f"pcdem: the disk is full ({err}); what was written before is kept; "
                       "free some space and run the command again", 2)
-    if code == TYPER_INTERRUPTED and interrupt.pending():  # typer turned it into exit 130
-        return _interrupted(interrupt.Interrupted(interrupt.pending()))
-    return code if isinstance(code, int) else 0
+    return 0
 
 
-#: the exit code typer returns, silently, for a KeyboardInterrupt in a command
+#: the exit code typer ends with, silently, when a command gets a KeyboardInterrupt
 TYPER_INTERRUPTED = 130
 
 

@@ -330,3 +330,28 @@ def test_a_killed_sweep_worker_fails_its_task_only_and_the_rerun_retries_it(tmp_
         errors[0].read_text()
     again = run_sweep(slow_sweep, out, workers=2, quiet=True)
     assert (again.skipped, again.ran, again.failed) == (2, 1, 0)
+
+
+# --- the command line itself ------------------------------------------------------------
+
+def test_a_usage_error_is_typer_s_message_and_exit_2_without_a_traceback(monkeypatch, capsys):
+    code, _, err = pcdem_main(monkeypatch, capsys, "run", "--bogus")
+    text = "\n".join(err)
+    assert code == 2 and "No such option: --bogus" in text and "Traceback" not in text
+
+
+def test_the_command_line_needs_only_the_declared_dependencies():
+    """The console entry imports nothing the package does not declare (click, for one, is
+    typer's own copy in typer ≥ 0.16, and comes in only with the test extras)."""
+    import tomllib
+
+    declared = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["dependencies"]
+    names = {d.split(">")[0].split("=")[0].split("[")[0].strip().lower() for d in declared}
+    probe = ("import sys; import pcdem_cli.cli; "
+             "print(' '.join(sorted({m.split('.')[0] for m in sys.modules})))")
+    done = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True,
+                          text=True, timeout=120, check=True)
+    third_party = set(done.stdout.split()) - set(sys.stdlib_module_names) - {"pcdem_cli"}
+    # what the declared packages bring with them is theirs; click is not one of pcdem's
+    assert "click" not in third_party or "click" in names
+    assert {"numpy", "numba", "pydantic", "typer"} <= third_party
