@@ -91,8 +91,8 @@ def deferred():
 
 
 def raise_on_signals() -> None:
-    """From now on SIGINT and SIGTERM raise ``Interrupted`` in this process's main thread
-    (worker processes call it when they start)."""
+    """From now on SIGINT and SIGTERM are handled by ``on_signal`` in this process (worker
+    processes have their own handler, ``worker_pool``)."""
     for signum in SIGNALS:
         signal.signal(signum, on_signal)
 
