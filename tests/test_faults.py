@@ -125,17 +125,18 @@ def _environment(tag: str) -> dict:
     return {**os.environ, "PCDEM_TEST_TAG": tag, "PYTHONPATH": str(ROOT)}
 
 
-def _tagged(tag: str) -> list[int]:
-    pids = []
+def _processes(read: str):
+    """(pid, bytes of /proc/<pid>/<read>) of every process that can be read."""
     for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
-        try:
-            if f"PCDEM_TEST_TAG={tag}".encode() in (entry / "environ").read_bytes():
-                pids.append(int(entry.name))
-        except OSError:
-            continue
-    return pids
+        if entry.name.isdigit():
+            try:
+                yield int(entry.name), (entry / read).read_bytes()
+            except OSError:
+                continue
+
+
+def _tagged(tag: str) -> list[int]:
+    return [pid for pid, env in _processes("environ") if f"PCDEM_TEST_TAG={tag}".encode() in env]
 
 
 def _no_process_left(tag: str, within_s: float = 10.0) -> list[int]:
@@ -295,18 +296,10 @@ def test_a_sweep_task_that_raises_is_recorded_and_the_others_finish(tmp_path):
 
 def _workers_of(pid: int) -> list[int]:
     """Spawned pool workers whose parent is ``pid``."""
-    out = []
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
-        try:
-            stat = (entry / "stat").read_text().rsplit(")", 1)[1].split()
-            cmdline = (entry / "cmdline").read_bytes()
-        except OSError:
-            continue
-        if int(stat[1]) == pid and b"spawn_main" in cmdline:
-            out.append(int(entry.name))
-    return out
+    children = {child for child, stat in _processes("stat")
+                if int(stat.rsplit(b")", 1)[1].split()[1]) == pid}
+    return [child for child, cmdline in _processes("cmdline")
+            if child in children and b"spawn_main" in cmdline]
 
 
 def test_a_killed_sweep_worker_fails_its_task_only_and_the_rerun_retries_it(tmp_path,
