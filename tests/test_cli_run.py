@@ -82,6 +82,23 @@ def test_run_with_an_unknown_law_exits_2_with_one_line(monkeypatch, capsys, smal
     assert not (tmp_path / "out").exists()  # refused before anything runs
 
 
+@pytest.mark.parametrize(("extra", "field", "says"), [
+    ("contact:\n  effects:\n    paste_yield: {yield_base_N_per_m3: -6.2e4}\n",
+     "paste_yield.yield_base_N_per_m3", "greater than 0 (got -62000.0)"),
+    ("contact:\n  effects:\n    paste_yield: {yield_stress_Pa: 42}\n",
+     "paste_yield.yield_stress_Pa", "fields: yield_base_N_per_m3, yield_displacement_m"),
+    ("protocol:\n  rest_s: -5\n", "protocol.rest_s", "greater than or equal to 0"),
+])
+def test_run_with_a_bad_yield_or_rest_exits_2_naming_the_field(monkeypatch, capsys, tmp_path,
+                                                               extra, field, says):
+    config = tmp_path / "bad.yaml"
+    config.write_text(f"extends: {BASE.resolve().as_posix()}\n{extra}", encoding="utf-8")
+    code, out, err = pcdem_main(monkeypatch, capsys, "run", config, "--quiet",
+                                "--out", tmp_path / "out")
+    assert code == 2 and out == "" and len(err) == 1, err
+    assert "bad.yaml" in err[0] and field in err[0] and says in err[0], err[0]
+
+
 def test_run_with_a_missing_config_exits_2(monkeypatch, capsys, tmp_path):
     code, _, err = pcdem_main(monkeypatch, capsys, "run", tmp_path / "no.yaml", "--quiet")
     assert code == 2 and len(err) == 1 and "no.yaml" in err[0]

@@ -31,6 +31,15 @@ contact:
     yield_base_N_per_m3: 1.0e6    # Table 3, "Yield", read as a base coefficient x V_u
   core:
     stiffness_N_per_m: 5.5e10     # Table 3, k_n,inner
+  effects:
+    # Not in the paper: the yield stress of the paste in the normal direction, without which a
+    # loaded contact creeps for ever and the struck-off bed sinks (docs/run.md). Y is traced to
+    # the two-sphere test like Table 2: Carbopol's 42 Pa yield stress (section 5) over the
+    # bridge of the test, least squares of Y*V_u against the Bingham bridge's plastic force
+    # (python benchmarks/yield_trace.py), then scaled by K.
+    paste_yield:
+      yield_base_N_per_m3: 6.2e4
+      yield_displacement_m: 1.0e-5
 
 geometry:
   mould: {diameter_mm: 100, height_mm: 200}       # §2.3

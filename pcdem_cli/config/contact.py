@@ -39,7 +39,8 @@ class TangentialParams(StrictModel):
     )
     yield_base_N_per_m3: Positive = Field(
         1.0e6,
-        description="F_y,tan per unit overlapped volume (Table 3 'Yield', read as a base coef.)",
+        description="F_y,tan per unit overlapped volume (Table 3 'Yield', read as a base "
+        "coefficient that contact.scaling_K multiplies; the unscaled reading is 1e6 / K)",
     )
 
 
@@ -81,11 +82,18 @@ class _ContactBase(StrictModel):
             try:
                 out[name] = model.model_validate(params)
             except ValidationError as err:
-                problems = [
-                    f"{name}.{'.'.join(map(str, e['loc']))}: {e['msg']}" for e in err.errors()
-                ]
-                raise ValueError("; ".join(problems)) from None
+                raise ValueError("; ".join(_effect_problem(name, model, e)
+                                           for e in err.errors())) from None
         return out
+
+
+def _effect_problem(name: str, model, error: dict) -> str:
+    """One effect field's problem: where, what, the value given and, for an unknown field,
+    the fields the effect has."""
+    where = f"{name}.{'.'.join(map(str, error['loc']))}"
+    if error["type"] == "extra_forbidden":
+        return f"{where}: not a field of {name} (fields: {', '.join(model.model_fields)})"
+    return f"{where}: {error['msg']} (got {error['input']!r})"
 
 
 _FIXED_FIELDS = ("law", "scaling_K", "tangential", "core", "effects")

@@ -70,10 +70,11 @@ class CompactionConfig(StrictModel):
 
     press_speed_mm_per_min: Positive = Field(20.0, description="plate speed (§2.4: 3.33e-4 m/s)")
     approach_speed_mm_per_min: Positive = Field(
-        100.0,
-        description="plate speed until the pre-load is reached (not in the paper: testing "
-        "machines approach faster; at or below press_speed_mm_per_min the plate approaches at "
-        "the test speed)",
+        20.0,
+        description="plate speed until the pre-load is reached; the paper's protocol is one "
+        "speed throughout (§2.4). Faster is a deviation (testing machines often approach "
+        "faster; the paste is rate-dependent and keeps its trace); at or below "
+        "press_speed_mm_per_min the plate approaches at the test speed",
     )
     preload_MPa: Positive = Field(0.0127, description="measurement starts at this stress (§2.4)")
     stop_load_kN: Positive = Field(10.0, description="stop at this load (load-cell limit, §2.4)")
@@ -106,6 +107,13 @@ class ProtocolConfig(StrictModel):
     deposition: DepositionConfig = DepositionConfig()
     strike_off: StrikeOffConfig = StrikeOffConfig()
     compaction: CompactionConfig = CompactionConfig()
+    rest_s: float = Field(
+        60.0,
+        ge=0.0,
+        le=3600.0,
+        description="time the struck-off specimen stands before the press loads it (s; the "
+        "paper gives none: 60 s assumed for moving the mould to the press; 0 skips the rest)",
+    )
     specimens: PositiveInt = Field(
         1,
         le=100,

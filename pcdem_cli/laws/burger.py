@@ -26,7 +26,7 @@ CORE       cores in contact, u > u_c,max (t_i + t_j, or t for a wall):
 
 F_c,max (Eqs. 15, 17) is the largest force reached on the paste branch, which is F(u_c,max) when
 the cores touched. The tangential direction (§4.3.2, ``tangential.py``) is a spring k_t in series
-with a Bingham element, k_t and η_t from Eqs. 19-20, yield V_u·F_y,base, Coulomb cap μ·|F_n|
+with a Bingham element, k_t and η_t from Eqs. 19-20, yield V_u·K·F_y,base, Coulomb cap μ·|F_n|
 (μ = α_fric,e in the layer, α_fric,i between cores).
 """
 
@@ -106,9 +106,11 @@ PARAMS = (
     "mu_core",
     "elastic_recovery",
 )
-#: K scales Table 2's four coefficients (§6.2) and so the tangential pair derived from them;
-#: Table 3's "Yield" was calibrated on the mixes themselves and is not scaled
-SCALED_BY_K = ("k_kn_base", "eta_kn_base", "k_mn_base", "eta_mn_base", "k_t_base", "eta_t_base")
+#: K scales Table 2's four coefficients (§6.2), the tangential pair derived from them, and
+#: Table 3's "Yield", read as a base coefficient of the same paste model (docs/laws.md: unscaled,
+#: V_u·1e6 N/m³ is below one particle's weight and the bed flows in shear)
+SCALED_BY_K = ("k_kn_base", "eta_kn_base", "k_mn_base", "eta_mn_base", "k_t_base", "eta_t_base",
+               "yield_base")
 COEFFICIENTS = {"k_kn_N_per_m": "k_kn_base", "eta_kn_N_s_per_m": "eta_kn_base",
                 "k_mn_N_per_m": "k_mn_base", "eta_mn_N_s_per_m": "eta_mn_base"}
 
@@ -142,7 +144,7 @@ def pack(contact) -> np.ndarray:
     row[ALPHA], row[BETA], row[PSI] = b.alpha, b.beta, b.psi
     row[K_INNER] = contact.core.stiffness_N_per_m
     row[B_KT], row[B_ET] = k_t, eta_t
-    row[B_Y] = tan.yield_base_N_per_m3
+    row[B_Y] = k * tan.yield_base_N_per_m3
     row[MU_LAYER], row[MU_CORE] = tan.layer_friction, tan.core_friction
     row[ELASTIC] = 1.0 if b.elastic_recovery else 0.0
     return row

@@ -79,7 +79,8 @@ def packed_params(contact) -> np.ndarray:
     row = check_row(law, law.pack(contact))
     if not contact.effects:
         return row
-    return np.concatenate([row, [1.0], effects_registry.pack_effects(contact.effects)])
+    return np.concatenate([row, [1.0], effects_registry.pack_effects(contact.effects,
+                                                                        contact.scaling_K)])
 
 
 def has_effects(law: str, params) -> bool:

@@ -45,7 +45,9 @@ A **law** is one module of ``pcdem_cli/laws/`` plus its line in ``registry.LAWS`
     single-contact record (``pcdem contact``).
 
 An **effect** (``pcdem_cli/laws/effects/``, see that package) declares ``NAME``, ``Params``,
-``PARAMS``, ``pack``, ``HISTORY``, ``step_limits``, ``SIGNATURE``, ``APPLIES_TO`` and
+``PARAMS``, ``pack``, ``SCALED_BY_K`` (the ``Params`` fields that ``contact.scaling_K``
+multiplies: a paste property is written for the two-sphere paste, K = 1, like Table 2),
+``HISTORY``, ``step_limits``, ``SIGNATURE``, ``APPLIES_TO`` and
 ``apply(c: Contact, f, params, hist) -> f`` with f = (fn, ftx, fty, ftz, mx, my, mz): the
 forces and the effects' torque M on i so far (a couple: −M acts on j), its term added.
 """
@@ -61,8 +63,8 @@ Contact = namedtuple("Contact", ("u", "u_dot", "dt", "r_i", "t_i", "r_j", "t_j",
 
 LAW_ATTRIBUTES = ("NAME", "SUMMARY", "Params", "PARAMS", "pack", "SCALED_BY_K", "HISTORY",
                   "reach", "force", "step_limits", "PASTE_LAYER", "COEFFICIENTS")
-EFFECT_ATTRIBUTES = ("NAME", "Params", "PARAMS", "pack", "HISTORY", "apply", "step_limits",
-                     "SIGNATURE", "APPLIES_TO")
+EFFECT_ATTRIBUTES = ("NAME", "Params", "PARAMS", "pack", "SCALED_BY_K", "HISTORY", "apply",
+                     "step_limits", "SIGNATURE", "APPLIES_TO")
 
 
 class ContractError(RuntimeError):
@@ -124,6 +126,9 @@ def check_effect(module) -> None:
         _fail(module, f"an effect must declare {', '.join(missing)}")
     _names(module, "PARAMS")
     _names(module, "HISTORY")
+    unknown = [n for n in _names(module, "SCALED_BY_K") if n not in module.Params.model_fields]
+    if unknown:
+        _fail(module, f"{', '.join(unknown)} named in SCALED_BY_K but not fields of Params")
     _compiled(module, "apply")
 
 

@@ -55,7 +55,7 @@ PARAMS = (
 _STATE, _FT_X, _FT_Y, _FT_Z = 0, 1, 2, 3
 _K, _ETA, _K_INNER, _K_T, _ETA_T, _Y, _MU_LAYER, _MU_CORE = range(8)
 IN_LAYER, IN_CORE = 1.0, 5.0  # same codes as the Burger law's LOAD and CORE phases
-SCALED_BY_K = ("k_base", "eta_base", "k_t_base", "eta_t_base")
+SCALED_BY_K = ("k_base", "eta_base", "k_t_base", "eta_t_base", "yield_base")
 COEFFICIENTS = {"k_N_per_m": "k_base", "eta_N_s_per_m": "eta_base"}
 
 
@@ -69,7 +69,7 @@ def pack(contact) -> np.ndarray:
             contact.core.stiffness_N_per_m,
             k_b / (1.0 + tan.poisson_ratio),
             eta_b / (1.0 + tan.poisson_ratio),
-            tan.yield_base_N_per_m3,
+            k * tan.yield_base_N_per_m3,
             tan.layer_friction,
             tan.core_friction,
         ],

@@ -29,8 +29,15 @@ def _default(path):
     return field.get_default(call_default_factory=True)
 
 
+#: what paper.yaml adds to the law: its effects (the schema's bare contact is the law alone,
+#: what the two-sphere calibration and the law tests use)
+SHIPPED_EFFECTS = {"paste_yield"}
+
+
 def test_every_value_of_paper_yaml_is_the_schema_default():
-    leaves = list(_leaves(read_yaml(PAPER).data))  # pcdem's reader: 1.0e5 is a number
+    data = read_yaml(PAPER).data  # pcdem's reader: 1.0e5 is a number
+    assert set(data["contact"].pop("effects")) == SHIPPED_EFFECTS
+    leaves = list(_leaves(data))
     assert len(leaves) > 20  # contact, geometry and protocol values
     for path, value in leaves:
         expected = value if isinstance(value, str) else pytest.approx(value, rel=1e-15)

@@ -56,6 +56,7 @@ def _engine(time, overlap):
     p = state.spheres(np.array([[0.0, 0.0, 0.0], [0.0, 0.0, TOUCHING - overlap[0]]]), R,
                       2500.0, layer_thickness=T)
     p.flags[:] = state.FLAG_FIXED
+    p.mass_inertial[:] = 2.0  # m_eff = 1 kg, as the driver's pair and the two-sphere loop
     sim = Simulation(p, law="burger", params=contact_force.packed_params(CONTACT), dt=DT,
                      skin=4 * T, gravity=(0.0, 0.0, 0.0))
     upper = int(np.flatnonzero(sim.particles.ids == 1)[0])

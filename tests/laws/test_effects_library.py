@@ -72,6 +72,32 @@ def test_paste_yield_reverses_over_two_delta_and_resets_when_apart():
     assert out[0] == 0.0 and hist[0] == 0.0  # layers apart: no bridge, nothing stored
 
 
+def test_paste_yield_spring_is_capped_at_what_the_step_resolves():
+    """k_y = min(Y·V_u/δ, 0.16·m_eff/Δt²): a light pair at a long step gets the cap, and the
+    capped spring keeps ω·Δt at the default safety factor's 0.4."""
+    limit = 2e5 * paste_overlap_volume(U, R, T, R, T, False)
+    m_eff, dt, speed = 1e-6, 1e-3, 1e-6  # cap 1.6e-1 N/m, far below Y·V_u/δ (≈ 7e2 N/m)
+    c = contact(U, speed, dt, R, T, R, T, m_eff=m_eff)
+    fn, *_ = paste_yield.apply(c, ZERO, np.array([2e5, 1e-5]), np.zeros(1))
+    cap = paste_yield.STEP_RESOLVED * m_eff / dt**2
+    assert cap < limit / 1e-5
+    assert fn == pytest.approx(cap * speed * dt, rel=1e-12)
+    assert math.sqrt(cap / m_eff) * dt == pytest.approx(0.4, rel=1e-12)
+    # with the engine's masses and steps the cap lies above the spring: Y and δ act as written
+    fn, *_ = paste_yield.apply(contact(U, speed, dt, R, T, R, T, m_eff=1.0), ZERO,
+                               np.array([2e5, 1e-5]), np.zeros(1))
+    assert fn == pytest.approx(limit / 1e-5 * speed * dt, rel=1e-12)
+
+
+def test_paste_yield_base_is_scaled_by_K_like_table_2():
+    fields = {"paste_yield": {"yield_base_N_per_m3": 6.2e4}}
+    row_1 = registry.pack_effects(ContactConfig(scaling_K=1.0, effects=fields).effects)
+    row_k = registry.pack_effects(ContactConfig(scaling_K=1e5, effects=fields).effects, 1e5)
+    changed = np.flatnonzero(row_1 != row_k)
+    assert changed.size == 1  # Y only: δ is a length, the same in both pastes
+    assert row_k[changed[0]] == pytest.approx(6.2e9, rel=1e-12)
+
+
 def test_shear_thinning_grows_as_the_rate_to_the_power_n():
     v_u = paste_overlap_volume(U, R, T, R, T, False)
     ref = shear_thinning.REFERENCE_SPEED_M_PER_S
@@ -148,7 +174,7 @@ def test_every_effect_states_what_it_adds_to_the_stable_step():
         "wall_adhesion": {"shear_base_N_per_m3": 3e9},
         "rolling_resistance": {"coefficient": 0.1, "tangential_stiffness_N_per_m": 2e3},
     }
-    values = {"normal_dashpot": (0.0, 3.0), "paste_yield": (1e10 * volume / 1e-5, 0.0),
+    values = {"normal_dashpot": (0.0, 3.0), "paste_yield": (0.0, 0.0),  # capped by the step
               "shear_thinning": (0.0, 0.5 * 1e9 * volume / 1e-3), "capillary": (0.0, 0.0),
               "wall_adhesion": (3e9 * volume / 1e-5, 0.0),
               "rolling_resistance": (2.5 * 2e3, 0.0)}

@@ -5,7 +5,7 @@ The specimen is mix G0.22 in a 60 × 60 mm mould: a few dozen 18 mm glass sphere
 0.01), sampled every 10 ms, with one core stiffness of 3e6 N/m in every stage (about what the
 automatic policy picks for the compaction). A whole specimen takes a second or two.
 
-``staged`` drives the three stages one by one in memory and keeps the state between them (what
+``staged`` drives the four stages one by one in memory and keeps the state between them (what
 the stage tests look at); ``specimen_run`` runs ``pcdem run``'s driver into a run folder (what
 the output tests read). Both use the same seed.
 """
@@ -20,7 +20,7 @@ import pytest
 from pcdem_cli.analysis.run_report import write_report
 from pcdem_cli.config import load_config
 from pcdem_cli.config.mix import MixConfig
-from pcdem_cli.protocols.specimen import compaction, deposition, strike_off
+from pcdem_cli.protocols.specimen import compaction, deposition, rest, strike_off
 from pcdem_cli.protocols.specimen.ensemble import run_specimens, specimen_dir
 from pcdem_cli.protocols.specimen.run import prepare
 from pcdem_cli.protocols.specimen.stage import RunContext
@@ -39,6 +39,7 @@ SMALL = {
     },
     "protocol": {
         "specimens": 1,
+        "rest_s": 0.2,
         "deposition": {"fill_height_above_mould_mm": 20.0, "max_time_s": 0.6},
         "strike_off": {"settle_max_time_s": 0.2},
         "compaction": {
@@ -141,6 +142,7 @@ def staged(small_cfg) -> Staged:
     results[strike_off.NAME] = strike_off.run(ctx)
     struck = particle_state(sim)
     struck_sim = copy.deepcopy(sim)
+    results[rest.NAME] = rest.run(ctx)
     results[compaction.NAME] = compaction.run(ctx, pop)
     return Staged(small_cfg, pop, numerics, placement, record, deposited, struck, struck_sim,
                   results, ctx.time_s)

@@ -228,9 +228,9 @@ def _stiffness_of(limit_s, mass_kg) -> float:
 
 
 def test_an_effects_spring_adds_to_the_stiffest_contact_of_every_stage():
-    y, delta = 1e10, 1e-5
-    changes = {"contact": {"effects": {"paste_yield": {"yield_base_N_per_m3": y,
-                                                       "yield_displacement_m": delta}}}}
+    y, delta = 3e9, 1e-5
+    changes = {"contact": {"effects": {"wall_adhesion": {"shear_base_N_per_m3": y,
+                                                         "yield_displacement_m": delta}}}}
     _, pop, with_effect = _numerics(changes=changes)
     _, _, without = _numerics()
     m_min = min(c.particle_mass_kg for c in pop.classes)

@@ -24,8 +24,8 @@ STAGE_NAMES = [s.NAME for s in STAGES]
 COMMON = ("time_s", "stage_time_s", "kinetic_energy_J", "kinetic_ratio", "bed_height_m",
           "n_particles", "contacts_paste", "contacts_core", "contacts_wall",
           "coordination_number")
-PRESS = ("load_N", "stress_Pa", "strain", "porosity", "plate_z_m", "displacement_m",
-         "inertial_number", "kinetic_to_work")
+PRESS = ("load_N", "stress_Pa", "strain", "porosity", "porosity_discounted", "plate_z_m",
+         "displacement_m", "inertial_number", "kinetic_to_work")
 
 # --- the simulated curve: pre-load, filter, stops ------------------------------------------
 
@@ -103,6 +103,7 @@ def test_series_count_the_samples_of_each_stage(specimen_run, small_cfg):
     stages = specimen_run.summary["stages"]
     intervals = {"deposition": small_cfg.protocol.deposition.sampling_interval_s,
                  "strike_off": small_cfg.protocol.deposition.sampling_interval_s,
+                 "rest": small_cfg.protocol.compaction.sampling_interval_s,
                  "compaction": small_cfg.protocol.compaction.sampling_interval_s}
     previous_end = 0.0
     for stage in STAGE_NAMES:
@@ -180,7 +181,8 @@ def test_run_file_provenance_says_finished_and_records_the_engine(specimen_run, 
 # --- summary.json --------------------------------------------------------------------------
 
 SUMMARY_KEYS = ("config", "seeds", "n_particles", "specimen_mass_kg", "initial_porosity",
-                "final_porosity", "max_stress_MPa", "final_strain", "stop_reason",
+                "settlement_at_rest_mm", "plate_travel_to_preload_mm", "final_porosity",
+                "final_porosity_discounted", "max_stress_MPa", "final_strain", "stop_reason",
                 "stress_at_strain", "numerics", "wall_time_s")
 
 
@@ -223,6 +225,15 @@ def test_specimen_summary_has_the_documented_keys_and_values(specimen_run, small
     series = read_series(_h5(specimen_run), compaction.NAME)
     assert summary["final_strain"] == series["strain"][-1]
     assert summary["final_porosity"] == series["porosity"][-1]
+    assert summary["final_porosity_discounted"] == series["porosity_discounted"][-1]
+    assert summary["final_porosity_discounted"] > summary["final_porosity"]  # overlaps removed
+    assert summary["plate_travel_to_preload_mm"] == pytest.approx(
+        stages["compaction"]["preload_displacement_m"] * 1e3, rel=1e-12)
+    assert summary["settlement_at_rest_mm"] == pytest.approx(
+        stages["rest"]["settlement_at_rest_m"] * 1e3, rel=1e-12)
+    rest = read_series(_h5(specimen_run), "rest")
+    assert rest["settlement_m"][-1] == pytest.approx(stages["rest"]["settlement_at_rest_m"],
+                                                     rel=1e-12)
     assert summary["max_stress_MPa"] == pytest.approx(series["stress_Pa"].max() * 1e-6,
                                                       rel=1e-12)
     assert summary["wall_time_s"] > 0.0
@@ -374,4 +385,4 @@ def test_an_effect_in_the_config_acts_in_the_specimen_run(specimen_run, small_cf
     assert summary["config_sha256"] != specimen_run.summary["config_sha256"]
     assert summary["initial_porosity"] != specimen_run.summary["initial_porosity"]
     config = read_provenance(tmp_path / "capillary" / "run.h5")["config"]
-    assert config["contact"]["effects"] == {"capillary": {"surface_tension_N_per_m": 0.5}}
+    assert config["contact"]["effects"]["capillary"] == {"surface_tension_N_per_m": 0.5}

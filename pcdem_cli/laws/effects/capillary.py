@@ -16,6 +16,7 @@ from pcdem_cli.laws.effects.common import effective_radius
 from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "capillary"
+SCALED_BY_K: tuple[str, ...] = ()  # absolute values: K does not scale them
 HISTORY: tuple[str, ...] = ()
 PARAMS = ("gamma",)
 SIGNATURE = {"rate": "independent", "phase": "attraction in approach and separation alike",

@@ -10,6 +10,7 @@ from pydantic import Field
 from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "normal_dashpot"
+SCALED_BY_K: tuple[str, ...] = ()  # absolute values: K does not scale them
 HISTORY: tuple[str, ...] = ()
 PARAMS = ("c_n",)
 SIGNATURE = {"rate": "linear", "phase": "approach and separation",

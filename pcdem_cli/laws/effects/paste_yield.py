@@ -10,13 +10,22 @@ The sign change at rest is carried by an elastic-plastic element (a spring in se
 slider, the normal counterpart of the tangential element of §4.3.2): the force f_y, kept in
 the contact's history, follows f_y += k_y·Δu with k_y = Y·V_u/δ and Δu = u̇·Δt, and is capped
 at ±Y·V_u. Once the motion has gone on for more than δ in one direction, the force is the
-full yield force against it; after a reversal it crosses over within 2δ. δ is numerical:
-the default 10 µm is 1 % of the two-sphere test's travel and a small part of a compacted
-bed's paste overlaps (tens of µm), and keeps the spring no stiffer than it must be. A rate
-regularisation F = Y·V_u·tanh(u̇/v_reg) does the same on a prescribed path but is a dashpot
-Y·V_u/v_reg at rest, which an explicit step must resolve (at 1e10 N/m³ on a compacted bed, a
-step near 1e-9 s); the spring needs only sqrt(m/k_y), and ``step_limits`` gives the engine
-that stiffness.
+full yield force against it; after a reversal it crosses over within 2δ. δ is the paste's
+elastic travel before it flows (a critical strain of about 1 % over a bridge of a millimetre):
+the default 10 µm is 1 % of the two-sphere test's travel and a small part of a compacted bed's
+paste overlaps (tens of µm). A bed at rest then stands within a few δ per contact layer.
+
+The spring is a penalty regularisation of a rigid-plastic element, so its stiffness is
+limited to what the time step resolves on the contact, as explicit codes limit a penalty
+contact's stiffness by nodal mass and step: k_y ≤ ``STEP_RESOLVED``·m_eff/Δt², the stiffness
+at which a pair of effective mass m_eff sits at the engine's default safety factor 0.2
+(ω·Δt = 0.4). Below the cap, which covers a bed at rest and the two-sphere test, Y and δ act
+as written; above it (heavily overlapped contacts in an impact or under the press) the yield
+force builds over Y·V_u/k_cap instead of δ. The effect therefore never asks for a smaller
+step (``step_limits`` gives no stiffness): at most it doubles a contact's stiffness at the
+step already chosen, which the engine's margin covers (docs/run.md, "Numerics"). A fixed
+spring Y·V_u/δ would have set the settling step (9× more steps for G0.22); a rate
+regularisation F = Y·V_u·tanh(u̇/v_reg) is a dashpot Y·V_u/v_reg at rest, worse still.
 """
 
 from numba import njit
@@ -26,6 +35,9 @@ from pcdem_cli.laws.geometry import paste_overlap_volume
 from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "paste_yield"
+#: Y is a paste property like Table 2's coefficients: written for the two-sphere paste (K = 1)
+#: and scaled by K for the specimen's (§6.2)
+SCALED_BY_K = ("yield_base_N_per_m3",)
 HISTORY: tuple[str, ...] = ("force",)
 PARAMS = ("yield_base", "yield_displacement")
 SIGNATURE = {"rate": "independent", "phase": "approach and separation, opposite to the motion",
@@ -35,7 +47,8 @@ APPLIES_TO = ("two_sphere", "specimen")
 
 class Params(StrictModel):
     yield_base_N_per_m3: Positive = Field(description="Y: force per paste volume overlapped "
-                                          "(N/m³), the yield stress over the bridge's length")
+                                          "(N/m³), the yield stress over the bridge's length; "
+                                          "a base coefficient that contact.scaling_K multiplies")
     yield_displacement_m: Positive = Field(
         1.0e-5, description="δ: normal travel over which the force builds up to Y·V_u (m)")
 
@@ -44,10 +57,15 @@ def pack(p: Params) -> list[float]:
     return [p.yield_base_N_per_m3, p.yield_displacement_m]
 
 
-def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
-    """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``."""
-    return p.yield_base_N_per_m3 * volume_m3 / p.yield_displacement_m, 0.0
+#: the cap of the yield spring, k_y ≤ STEP_RESOLVED·m_eff/Δt²: (2 × 0.2)², the stiffness a
+#: pair of effective mass m_eff resolves at the default safety factor (engine.numerics)
+STEP_RESOLVED = 0.16
 
+
+def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+    """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``:
+    none, its spring is capped by the step it is given (module docstring)."""
+    return 0.0, 0.0
 
 
 @njit(cache=True)
@@ -57,7 +75,8 @@ def apply(c, f, params, hist):
         hist[0] = 0.0
         return fn, ftx, fty, ftz, mx, my, mz
     limit = params[0] * paste_overlap_volume(c.u, c.r_i, c.t_i, c.r_j, c.t_j, c.wall)
-    held = hist[0] + limit / params[1] * c.u_dot * c.dt
+    stiffness = min(limit / params[1], STEP_RESOLVED * c.m_eff / (c.dt * c.dt))
+    held = hist[0] + stiffness * c.u_dot * c.dt
     held = min(max(held, -limit), limit)
     hist[0] = held
     return fn + held, ftx, fty, ftz, mx, my, mz

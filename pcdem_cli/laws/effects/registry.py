@@ -57,14 +57,24 @@ def history_names() -> tuple[str, ...]:
     return tuple(f"{e.NAME}.{slot}" for e in EFFECTS for slot in e.HISTORY)
 
 
-def pack_effects(enabled: dict) -> np.ndarray:
-    """Row for the chain from ``{name: validated Params}`` (absent names are off)."""
+def scaled(effect: ModuleType, params, scaling_K: float):
+    """``params`` with the fields the effect declares ``SCALED_BY_K`` multiplied by K."""
+    if not effect.SCALED_BY_K or scaling_K == 1.0:
+        return params
+    return params.model_copy(update={f: getattr(params, f) * scaling_K
+                                     for f in effect.SCALED_BY_K})
+
+
+def pack_effects(enabled: dict, scaling_K: float = 1.0) -> np.ndarray:
+    """Row for the chain from ``{name: validated Params}`` (absent names are off), with the
+    paste's scaling K applied (1: the two-sphere paste of Table 2)."""
     header, blocks = [], []
     p_offset = HEADER * len(EFFECTS)
     h_offset = 0
     for e in EFFECTS:
         on = e.NAME in enabled
-        values = list(e.pack(enabled[e.NAME])) if on else [0.0] * len(e.PARAMS)
+        values = (list(e.pack(scaled(e, enabled[e.NAME], scaling_K))) if on
+                  else [0.0] * len(e.PARAMS))
         header += [float(p_offset), float(h_offset)]
         blocks += [1.0 if on else 0.0, *values]
         p_offset += 1 + len(e.PARAMS)
@@ -72,12 +82,14 @@ def pack_effects(enabled: dict) -> np.ndarray:
     return np.array(header + blocks, dtype=np.float64)
 
 
-def step_limits(enabled: dict, volume_m3: float) -> tuple[float, float]:
+def step_limits(enabled: dict, volume_m3: float,
+                scaling_K: float = 1.0) -> tuple[float, float]:
     """(stiffness N/m, explicit dashpot N·s/m) the effects of ``{name: validated Params}`` add
     to a contact whose paste overlap is ``volume_m3``, for the engine's stable time step."""
     stiffness = dashpot = 0.0
     for name, params in enabled.items():
-        k, c = get_effect(name).step_limits(params, volume_m3)
+        effect = get_effect(name)
+        k, c = effect.step_limits(scaled(effect, params, scaling_K), volume_m3)
         stiffness += k
         dashpot += c
     return stiffness, dashpot

@@ -35,6 +35,7 @@ from pcdem_cli.laws.tangential import cap_magnitude, rotate_into_plane
 from pcdem_cli.schema import NonNegative, Positive, StrictModel
 
 NAME = "rolling_resistance"
+SCALED_BY_K: tuple[str, ...] = ()  # absolute values: K does not scale them
 HISTORY = ("m_x", "m_y", "m_z")  # the rolling spring's torque on i, global frame (N·m)
 PARAMS = ("mu_r", "k_t", "stiffness_factor")
 SIGNATURE = {"rate": "independent (elastic, then a constant limit torque)",

@@ -15,6 +15,7 @@ from pcdem_cli.laws.geometry import paste_overlap_volume
 from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "shear_thinning"
+SCALED_BY_K: tuple[str, ...] = ()  # absolute values: K does not scale them
 HISTORY: tuple[str, ...] = ()
 PARAMS = ("coefficient", "exponent")
 SIGNATURE = {"rate": "power law, exponent below 1", "phase": "approach and separation",

@@ -23,6 +23,7 @@ from pcdem_cli.laws.tangential import cap_magnitude, rotate_into_plane
 from pcdem_cli.schema import NonNegative, Positive, StrictModel
 
 NAME = "wall_adhesion"
+SCALED_BY_K: tuple[str, ...] = ()  # absolute values: K does not scale them
 HISTORY: tuple[str, ...] = ("shear_x", "shear_y", "shear_z")
 PARAMS = ("shear_base", "adhesion_base", "yield_displacement")
 SIGNATURE = {"rate": "independent", "phase": "sliding along the mould wall",

@@ -115,6 +115,8 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
             "stress_Pa": stress,
             "strain": strain,
             "porosity": observe.porosity_below(sim, cfg.geometry.mould.radius_m, z),
+            "porosity_discounted": observe.porosity_discounted(sim, cfg.geometry.mould.radius_m,
+                                                               z),
             "plate_speed_m_per_s": speed,
             "inertial_number": speed / height * d_mean * math.sqrt(
                 rho * stage_numerics.mass_scaling / max(stress, comp.preload_Pa)),

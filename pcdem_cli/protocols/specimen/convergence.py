@@ -1,10 +1,10 @@
-"""Does the curve depend on the numerics? Rerun the compaction with half the step and with half
-the inertia scaling, from the same struck-off specimen, and compare.
+"""Does the curve depend on the numerics? Rerun the rest and the compaction with half the step and
+with half the inertia scaling, from the same struck-off specimen, and compare.
 
 The deposition is chaotic: a different step gives a different packing, whose curve differs by
 the specimen-to-specimen scatter, not by a numerical error. So the specimen is deposited and
-struck off once, copied, and only the compaction, the stage the quasi-static argument is about,
-is repeated: default numerics, half the time step, half the inertia scaling (its time step
+struck off once, copied, and only the rest and the compaction, the stages the quasi-static
+argument is about (the rest runs with the compaction's numerics), are repeated: default numerics, half the time step, half the inertia scaling (its time step
 shrinks by sqrt(2) with it). Reported: the relative change of the stress at strains 0.05, 0.10
 and 0.15, and of the strain at which the curve reaches 0.05, 0.1 and 0.5 MPa (``STRESSES_MPA``). In
 the abrupt rise a strain shift of a few thousandths changes the stress at a fixed strain by a
@@ -33,7 +33,7 @@ from ...measure.plate_record import REPORTED_STRAINS, press_test, simulated_curv
 from ...measure.press_curve import strain_at_stress, stress_at_strain
 from ...progress import Progress
 from ...units import MPA, MPA_PER_PA
-from . import compaction, deposition, strike_off
+from . import compaction, deposition, rest, strike_off
 from .run import prepare
 from .stage import RunContext
 
@@ -88,7 +88,9 @@ def check_convergence(cfg, out_dir: Path, config_path: str, quiet: bool = False)
             rng = np.random.default_rng(seed)
             twin.particles.position[:] += rng.normal(0.0, PERTURBATION_M,
                                                      twin.particles.position.shape)
-        compaction.run(RunContext(twin, cfg, var, record, progress), pop)
+        twin_ctx = RunContext(twin, cfg, var, record, progress)
+        rest.run(twin_ctx)
+        compaction.run(twin_ctx, pop)
         curves[name] = simulated_curve(record.arrays(compaction.NAME), test)
         row = {"variant": name, "dt_s": var.compaction.dt_s,
                "mass_scaling": var.compaction.mass_scaling}

@@ -1,4 +1,4 @@
-"""One specimen from config to outputs: place, deposit, strike off, compact, summarise.
+"""One specimen from config to outputs: place, deposit, strike off, rest, compact, summarise.
 
 Writes into ``out_dir``: ``run.h5`` (series of every stage, snapshots, provenance; flushed per
 sample, so an interrupted run stays readable), one ``<stage>.xmf`` per stage for ParaView, and
@@ -21,14 +21,14 @@ from ...measure.plate_record import REPORTED_STRAINS, press_test, simulated_curv
 from ...measure.press_curve import stress_at_strain
 from ...mix.population import Population, build_population
 from ...provenance import config_hash, versions
-from ...units import MPA_PER_PA
+from ...units import MM_PER_M, MPA_PER_PA
 from ..placement import place_population
-from . import compaction, deposition, strike_off
+from . import compaction, deposition, rest, strike_off
 from .numerics import choose_numerics
 from .scene import build_scene, build_simulation, law_params
 from .stage import RunContext
 
-STAGES = (deposition, strike_off, compaction)
+STAGES = (deposition, strike_off, rest, compaction)
 
 
 def poured_population(cfg: MixConfig, pop: Population) -> Population:
@@ -76,6 +76,7 @@ def _run_specimen(cfg, seed, out_dir, config_path, progress, compare_laws) -> di
         ctx = RunContext(sim, cfg, numerics, run_file, progress)
         results[deposition.NAME] = deposition.run(ctx)
         results[strike_off.NAME] = strike_off.run(ctx)
+        results[rest.NAME] = rest.run(ctx)
         twins = {law: copy.deepcopy(sim) for law in compare_laws}
         results[compaction.NAME] = compaction.run(ctx, pop)
         for law, twin in twins.items():
@@ -107,6 +108,7 @@ def specimen_summary(cfg, seed, config_path, n_poured, numerics, results, series
                      wall_time) -> dict:
     curve = simulated_curve(series, press_test(cfg))
     so, comp = results[strike_off.NAME], results[compaction.NAME]
+    preload_m = comp["preload_displacement_m"]
     loaded = series["stress_Pa"] >= cfg.protocol.compaction.preload_Pa
     steps = sum(results[stage.NAME]["steps"] for stage in STAGES)
     return {
@@ -119,7 +121,10 @@ def specimen_summary(cfg, seed, config_path, n_poured, numerics, results, series
         "n_particles": so["n_particles"],
         "specimen_mass_kg": so["specimen_mass_kg"],
         "initial_porosity": so["initial_porosity"],
+        "settlement_at_rest_mm": results[rest.NAME]["settlement_at_rest_m"] * MM_PER_M,
+        "plate_travel_to_preload_mm": None if preload_m is None else preload_m * MM_PER_M,
         "final_porosity": float(series["porosity"][-1]),
+        "final_porosity_discounted": float(series["porosity_discounted"][-1]),
         "max_stress_MPa": float(series["stress_Pa"].max() * MPA_PER_PA),
         "final_strain": float(series["strain"][-1]),
         "stop_reason": comp["stop_reason"],

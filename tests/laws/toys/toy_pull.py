@@ -6,6 +6,7 @@ from pydantic import Field
 from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "toy_pull"
+SCALED_BY_K = ()
 HISTORY = ("calls",)
 PARAMS = ("pull",)
 SIGNATURE = {"rate": "independent", "phase": "always", "range": "in contact", "mix": "none"}

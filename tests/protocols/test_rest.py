@@ -1,0 +1,119 @@
+"""The fresh concrete stands: the rest stage, the paste yield that holds the bed, a particle
+that does not bounce, the porosity with the overlaps discounted.
+
+The bed tests take the session's struck-off small specimen (tests/protocols/conftest.py),
+let it come to rest for three seconds, then watch the surface layer for twenty more.
+"""
+
+import copy
+import math
+
+import numpy as np
+import pytest
+
+from pcdem_cli.engine.simulation import Simulation
+from pcdem_cli.engine.state import spheres
+from pcdem_cli.engine.walls import disk
+from pcdem_cli.protocols.specimen import observe, rest
+from pcdem_cli.protocols.specimen.numerics import mean_outer_diameter
+from pcdem_cli.protocols.specimen.scene import law_params
+from pcdem_cli.protocols.specimen.stage import RunContext
+from tests.protocols.conftest import Recorder
+
+SETTLE_S, WATCH_S = 3.0, 20.0  # the small bed is still moving after its short strike-off
+
+
+def _without_effects(cfg):
+    return cfg.model_copy(update={"contact": cfg.contact.model_copy(update={"effects": {}})})
+
+
+def _with_rest(cfg, seconds):
+    return cfg.model_copy(update={"protocol": cfg.protocol.model_copy(update={"rest_s": seconds})})
+
+
+def _creep_after_settling(staged, cfg) -> float:
+    """Drop (m) of the surface layer over WATCH_S, after SETTLE_S of rest."""
+    sim = copy.deepcopy(staged.struck_sim)
+    sim.set_law(cfg.contact.law, law_params(cfg, staged.numerics.core_stiffness_N_per_m))
+    rest.run(RunContext(sim, _with_rest(cfg, SETTLE_S), staged.numerics))
+    result = rest.run(RunContext(sim, _with_rest(cfg, WATCH_S), staged.numerics, Recorder()))
+    return result["settlement_at_rest_m"]
+
+
+def test_a_bed_with_the_paste_yield_stands_and_without_it_creeps(staged):
+    """Standing: each contact layer can give at most the yield element's elastic travel, 2δ
+    (a full reversal of its spring), so the surface drops less than 2δ per layer of
+    particles; without the yield the Maxwell dashpots creep for ever."""
+    cfg = staged.cfg
+    delta = cfg.contact.effects["paste_yield"].yield_displacement_m
+    layers = math.ceil(cfg.geometry.mould.height_m / mean_outer_diameter(staged.pop))
+    bound = 2.0 * delta * layers
+    held = _creep_after_settling(staged, cfg)
+    creeping = _creep_after_settling(staged, _without_effects(cfg))
+    assert abs(held) < bound
+    assert creeping > 3.0 * bound
+
+
+def test_rest_records_the_settlement_of_the_surface_layer(staged):
+    series = staged.record.arrays(rest.NAME)
+    result = staged.results[rest.NAME]
+    dt = staged.numerics.compaction.dt_s  # whole steps cover the rest
+    assert 0.0 <= series["stage_time_s"][-1] - staged.cfg.protocol.rest_s < dt
+    assert series["settlement_m"][-1] == result["settlement_at_rest_m"]
+    np.testing.assert_allclose(series["settlement_m"],
+                               result["surface_height_start_m"] - series["surface_height_m"],
+                               rtol=0, atol=1e-15)
+    assert 1 <= result["surface_layer"] < staged.results["strike_off"]["n_particles"]
+
+
+def test_a_rest_of_zero_seconds_takes_no_step(staged):
+    sim = copy.deepcopy(staged.struck_sim)
+    result = rest.run(RunContext(sim, _with_rest(staged.cfg, 0.0), staged.numerics))
+    assert result["steps"] == 0 and result["settlement_at_rest_m"] == 0.0
+
+
+def test_a_coated_particle_dropped_at_pour_speed_does_not_bounce(small_cfg):
+    """An 18 mm glass particle with G0.22's 0.92 mm paste layer hits the bottom at 1.5 m/s
+    (a fall of 11 cm): it never leaves the bottom again; the paste gives back a little of its
+    elastic deformation (below 20 % of the impact speed) and holds it."""
+    radius, layer, speed = 9.0e-3, 0.92e-3, 1.5
+    p = spheres(np.array([[0.0, 0.0, radius + layer + 2.0e-4]]), radius, 2570.0,
+                layer_thickness=layer, layer_density=2100.0)
+    p.velocity[0, 2] = -speed
+    sim = Simulation(p, [disk((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), 0.1)],
+                     law=small_cfg.contact.law, params=law_params(small_cfg, 1.2e4), dt=6.0e-6,
+                     skin=2.0e-3)
+    overlap, rising = [], []
+    for _ in range(5000):  # 0.3 s: the impact and what follows
+        sim.run(10)
+        overlap.append(radius + layer - float(sim.particles.position[0, 2]))
+        rising.append(float(sim.particles.velocity[0, 2]))
+    touched = int(np.argmax(np.array(overlap) > 0.0))
+    assert touched > 0 and min(overlap[touched:]) > 0.0  # in contact from the impact on
+    assert max(rising[touched:]) < 0.2 * speed
+
+
+def test_discounted_porosity_removes_the_lens_of_two_overlapping_spheres():
+    """Two spheres of radii a, b at distance d: the lens is
+    π(a+b-d)²(d²+2db-3b²+2da+6ab-3a²)/(12d) (two spherical caps)."""
+    a, b, d = 0.010, 0.008, 0.015
+    h_a = (b - a + d) * (b + a - d) / (2.0 * d)  # cap heights, from the radical plane
+    h_b = (a - b + d) * (a + b - d) / (2.0 * d)
+    caps = observe.cap_volume(a, h_a) + observe.cap_volume(b, h_b)
+    lens = observe.lens_volume(a, b, d)
+    assert lens == pytest.approx(caps, rel=1e-12)
+    assert observe.lens_volume(a, b, a + b + 1e-6) == 0.0
+    assert observe.lens_volume(a, b, 0.001) == pytest.approx(4.0 / 3.0 * math.pi * b**3)
+
+    class _Pair:  # what porosity_discounted reads of a simulation
+        particles = spheres(np.array([[0.0, 0.0, 0.03], [0.0, 0.0, 0.03 + d]]),
+                            np.array([a, b]), 2500.0)
+
+        @staticmethod
+        def contact_pairs():
+            return np.array([0]), np.array([1])
+
+    radius, height = 0.05, 0.1
+    plain = observe.porosity_below(_Pair, radius, height)
+    discounted = observe.porosity_discounted(_Pair, radius, height)
+    assert discounted - plain == pytest.approx(lens / (math.pi * radius**2 * height), rel=1e-9)
