@@ -129,14 +129,24 @@ def curve_rows(ens: Ensemble, curves: list[StressStrain], summaries: list[dict])
     return rows
 
 
+#: what says whether the bed stood, per specimen and as mean and s.d. over the specimens
+STANDING_KEYS = ("settlement_at_rest_mm", "plate_travel_to_preload_mm", "final_porosity",
+                 "final_porosity_discounted")
+
+
 def run_summary(run: RunFolder, ens: Ensemble | None) -> dict:
     s = run.summaries
 
+    def values(key):
+        return [x[key] for x in s if x.get(key) is not None]
+
     def mean(key):
-        return float(np.mean([x[key] for x in s]))
+        v = values(key)
+        return float(np.mean(v)) if v else None
 
     def sd(key):
-        return float(np.std([x[key] for x in s], ddof=1)) if len(s) > 1 else 0.0
+        v = values(key)
+        return float(np.std(v, ddof=1)) if len(v) > 1 else 0.0
 
     at_strain = _at_strains(ens)
     reasons = sorted({x["stop_reason"] for x in s})
@@ -150,17 +160,20 @@ def run_summary(run: RunFolder, ens: Ensemble | None) -> dict:
         "specimen_mass_kg": mean("specimen_mass_kg"),
         "specimen_mass_kg_sd": sd("specimen_mass_kg"),
         "initial_porosity": mean("initial_porosity"),
-        "final_porosity": mean("final_porosity"),
+        "initial_porosity_sd": sd("initial_porosity"),
+        **{f"{key}{suffix}": f(key) for key in STANDING_KEYS
+           for suffix, f in (("", mean), ("_sd", sd))},
         "max_stress_MPa": mean("max_stress_MPa"),
         "final_strain": mean("final_strain"),
         "stop_reason": reasons[0] if len(reasons) == 1 else ", ".join(reasons),
         "stress_at_strain": at_strain,
         "numerics": s[0]["numerics"],
         "wall_time_s": float(sum(x["wall_time_s"] for x in s)),
-        "specimens": [{k: x[k] for k in ("seeds", "n_particles", "specimen_mass_kg",
-                                         "initial_porosity", "final_porosity",
-                                         "max_stress_MPa", "final_strain", "stop_reason",
-                                         "stress_at_strain", "quasi_static", "wall_time_s")}
+        "specimens": [{k: x.get(k) for k in ("seeds", "n_particles", "specimen_mass_kg",
+                                             "initial_porosity", *STANDING_KEYS,
+                                             "max_stress_MPa", "final_strain", "stop_reason",
+                                             "stress_at_strain", "quasi_static",
+                                             "wall_time_s")}
                       for x in s],
         "versions": s[0]["versions"],
         "partial_specimens": [partial_line(d) for d in run.partial],
@@ -220,12 +233,20 @@ def report_text(run: RunFolder, summary: dict, rows: list[dict], measured, label
             "particles": summary["n_particles"],
             "mass (kg)": summary["specimen_mass_kg"],
             "initial porosity": summary["initial_porosity"],
+            "settlement at rest (mm)": summary["settlement_at_rest_mm"],
+            "plate travel to the pre-load (mm)": summary["plate_travel_to_preload_mm"],
             "final porosity": summary["final_porosity"],
+            "final porosity, overlaps discounted": summary["final_porosity_discounted"],
             "max stress (MPa)": summary["max_stress_MPa"],
             "final strain": summary["final_strain"],
             "stop": summary["stop_reason"],
         }], {"particles": ".0f", "mass (kg)": ".3f", "initial porosity": ".3f",
-             "final porosity": ".3f", "max stress (MPa)": ".3f", "final strain": ".3f"}),
+             "settlement at rest (mm)": ".2f", "plate travel to the pre-load (mm)": ".1f",
+             "final porosity": ".3f", "final porosity, overlaps discounted": ".3f",
+             "max stress (MPa)": ".3f", "final strain": ".3f"}),
+        "Final porosity is the one a lab measures from mass and volume; the discounted one "
+        "subtracts the particles' overlaps (the paste the soft contacts lose in overlaps).",
+        "",
         "Stress at strain (MPa, mean curve): " + ", ".join(
             f"{k}: {'not reached' if v is None else f'{v:.4f}'}"
             for k, v in summary["stress_at_strain"].items()) + ".",

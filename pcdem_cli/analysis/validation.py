@@ -2,13 +2,19 @@
 
 Per run only single-mix facts can be checked: the deposited specimen mass and initial porosity
 of the glass mixes (§3.1: 2.02 ± 0.07 kg, about 50 %), and the curve shape of every mix (a long
-low-slope stretch, then an abrupt rise). The cross-mix facts (limestone 9-20 needing less
+low-slope stretch, then an abrupt rise); and the facts of a fresh pervious concrete that the
+paper takes for granted: it stands in the mould (near-zero slump, ACI 522R-10: settlement at
+rest ≤ 1 mm, the plate meets the pre-load once the rough struck-off top is seated, within
+``SEATING_DIAMETERS`` of the largest particle's diameter) and stays pervious (final porosity
+≥ 0.15, ACI 522R-10's lower end, beside the mix's design void content). The cross-mix facts (limestone 9-20 needing less
 pressure than 5-12 in the final stretch, §3.2; the small influence of P/A on the glass mixes,
 §6.2) compare runs: ``compare_final_stretch`` serves them (benchmarks/validate_paper.py).
 """
 
 import numpy as np
 
+from ..config.mix import MixConfig
+from ..mix.population import build_population
 from .envelope import Ensemble
 
 GLASS_MASS_KG = (2.02, 0.07)  # §3.1, mean ± s.d. of the measured glass specimens
@@ -16,6 +22,9 @@ GLASS_POROSITY = 0.50  # §3.1, "about 50 %"
 POROSITY_TOLERANCE = 0.05
 #: the final stretch is steeper than the first half by at least this factor ("abrupt rise")
 ABRUPT_RISE_FACTOR = 3.0
+SETTLEMENT_AT_REST_MM = 1.0  # a bed that stands
+SEATING_DIAMETERS = 1.5  # plate travel to the pre-load: the rough top, about one aggregate
+PERVIOUS_POROSITY = 0.15  # ACI 522R-10: hardened void content 15-35 %
 
 
 def is_glass(cfg: dict) -> bool:
@@ -59,7 +68,40 @@ def validation_rows(cfg: dict, summaries: list[dict], ens: Ensemble | None) -> l
         "curve shape: final-stretch slope / first-half slope", "§3.1-3.2, Figs. 15-16",
         f"abrupt rise (≥ {ABRUPT_RISE_FACTOR:g})", "n/a" if ratio is None else f"{ratio:.2f}",
         "n/a" if ratio is None else _verdict(ratio >= ABRUPT_RISE_FACTOR)))
+    return rows + standing_rows(cfg, summaries)
+
+
+def standing_rows(cfg: dict, summaries: list[dict]) -> list[dict]:
+    """The bed stands and stays pervious (module docstring); rows with "n/a" where a run has
+    no rest or never reached the pre-load."""
+    pop = build_population(MixConfig.model_validate(cfg))
+    d_max = max(2.0 * c.outer_radius_m for c in pop.classes) * 1e3
+    design = 1.0 - pop.aggregate_volume_per_m3 - pop.paste_volume_per_m3
+    rows = []
+
+    def values(key):
+        return np.array([s[key] for s in summaries if s.get(key) is not None], dtype=float)
+
+    settled, travel, final = (values(k) for k in ("settlement_at_rest_mm",
+                                                  "plate_travel_to_preload_mm",
+                                                  "final_porosity"))
+    rows.append(_row("settlement at rest (mm)", "stands: near-zero slump (ACI 522R-10)",
+                     f"≤ {SETTLEMENT_AT_REST_MM:g}", _or_na(settled, ".2f"),
+                     _verdict(settled.max() <= SETTLEMENT_AT_REST_MM) if settled.size else "n/a"))
+    seat = SEATING_DIAMETERS * d_max
+    rows.append(_row("plate travel to the pre-load (mm)", "the rough top seated",
+                     f"≤ {seat:.1f} ({SEATING_DIAMETERS:g} largest diameters)",
+                     _or_na(travel, ".1f"),
+                     _verdict(travel.max() <= seat) if travel.size else "n/a"))
+    rows.append(_row("final porosity", "pervious (ACI 522R-10: 15-35 %)",
+                     f"≥ {PERVIOUS_POROSITY:g}; design void content {design:.3f}",
+                     _or_na(final, ".3f"),
+                     _verdict(final.min() >= PERVIOUS_POROSITY) if final.size else "n/a"))
     return rows
+
+
+def _or_na(values: np.ndarray, spec: str) -> str:
+    return _mean_sd(values, spec) if values.size else "n/a"
 
 
 def compare_final_stretch(softer: Ensemble, stiffer: Ensemble) -> tuple[float, float] | None:

@@ -110,12 +110,18 @@ def interrupted_line(config: Path, out: Path, seeds: list[int], stop) -> str:
             "and report were not written; run the same command again to start over")
 
 
+def _mm(value, spec: str) -> str:
+    return "-" if value is None else format(value, spec)
+
+
 def _human(summary: dict, out: Path, verbose: bool = False) -> str:
     at = ", ".join(f"{k}: {'-' if v is None else f'{v:.3f}'}"
                    for k, v in summary["stress_at_strain"].items())
     return (f"{summary['mix']}: {len(summary['seeds'])} specimen(s), "
             f"{summary['n_particles']:.0f} particles, {summary['specimen_mass_kg']:.3f} kg, "
             f"porosity {summary['initial_porosity']:.3f} -> {summary['final_porosity']:.3f}, "
+            f"settled {_mm(summary['settlement_at_rest_mm'], '.2f')} mm at rest, pre-load "
+            f"{_mm(summary['plate_travel_to_preload_mm'], '.1f')} mm below the mould top, "
             f"max stress {summary['max_stress_MPa']:.3f} MPa at strain "
             f"{summary['final_strain']:.3f} (stop: {summary['stop_reason']}); "
             f"stress at strain [MPa] {at}; {summary['wall_time_s']:.0f} s\n"

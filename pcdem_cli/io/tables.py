@@ -28,6 +28,8 @@ def markdown(rows: Sequence[dict], formats: dict[str, str] | None = None) -> str
 
 
 def _fmt(value, spec: str | None) -> str:
+    if value is None:
+        return "–"
     if spec is not None and isinstance(value, int | float):
         return format(value, spec)
     if isinstance(value, float):

@@ -57,8 +57,8 @@ def test_a_bed_with_the_paste_yield_stands_and_without_it_creeps(staged):
 def test_rest_records_the_settlement_of_the_surface_layer(staged):
     series = staged.record.arrays(rest.NAME)
     result = staged.results[rest.NAME]
-    dt = staged.numerics.compaction.dt_s  # whole steps cover the rest
-    assert 0.0 <= series["stage_time_s"][-1] - staged.cfg.protocol.rest_s < dt
+    interval = staged.cfg.protocol.compaction.sampling_interval_s  # whole samples cover it
+    assert 0.0 <= series["stage_time_s"][-1] - staged.cfg.protocol.rest_s < interval
     assert series["settlement_m"][-1] == result["settlement_at_rest_m"]
     np.testing.assert_allclose(series["settlement_m"],
                                result["surface_height_start_m"] - series["surface_height_m"],

@@ -1,4 +1,5 @@
-"""The stages of the specimen protocol on the small specimen: deposition, strike-off, compaction.
+"""The stages of the specimen protocol on the small specimen: deposition, strike-off, rest,
+compaction (the rest's own tests: test_rest.py).
 
 Most tests read the session's ``staged`` run (tests/protocols/conftest.py); the displacement and
 load stops compact copies of its struck-off specimen.
@@ -12,7 +13,7 @@ import numpy as np
 import pytest
 
 from pcdem_cli.engine import walls
-from pcdem_cli.protocols.specimen import compaction, deposition, observe, strike_off
+from pcdem_cli.protocols.specimen import compaction, deposition, observe, rest, strike_off
 from pcdem_cli.protocols.specimen.run import prepare
 from pcdem_cli.protocols.specimen.scene import BOTTOM, FUNNEL, MOULD, PLATE, initial_walls
 from pcdem_cli.protocols.specimen.stage import RunContext, StageClock, advance
@@ -199,11 +200,11 @@ def test_initial_porosity_is_that_of_the_mould_volume(staged):
 
 def test_run_clock_runs_on_through_the_stages(staged):
     times = [staged.record.arrays(stage.NAME)["time_s"]
-             for stage in (deposition, strike_off, compaction)]
+             for stage in (deposition, strike_off, rest, compaction)]
     joined = np.concatenate(times)
     assert np.all(np.diff(joined) > 0.0)
     total = sum(staged.results[stage.NAME]["time_s"]
-                for stage in (deposition, strike_off, compaction))
+                for stage in (deposition, strike_off, rest, compaction))
     assert joined[-1] == pytest.approx(total, rel=1e-12)
     assert staged.run_time_s == pytest.approx(total, rel=1e-12)
 
@@ -300,8 +301,8 @@ def test_plate_descends_at_the_press_speed(staged):
 
 
 def test_plate_starts_on_the_bed_and_stress_is_load_over_the_mould_section(staged):
-    s, series = staged.struck, staged.record.arrays(compaction.NAME)
-    top = float((s["position"][:, 2] + s["outer_radius"]).max())
+    series = staged.record.arrays(compaction.NAME)
+    top = staged.record.arrays(rest.NAME)["bed_height_m"][-1]  # the bed as the rest left it
     assert staged.results[compaction.NAME]["plate_start_z_m"] == pytest.approx(top, rel=1e-12)
     area = math.pi * (0.5e-3 * staged.cfg.geometry.mould.diameter_mm) ** 2
     np.testing.assert_allclose(series["stress_Pa"], series["load_N"] / area, rtol=1e-12)

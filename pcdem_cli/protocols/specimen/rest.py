@@ -1,7 +1,8 @@
 """Rest: the struck-off specimen stands in its mould, under its own weight, before the press.
 
 The lab moves the mould from the table to the press; the paper gives no wait time, so the
-duration is ``protocol.rest_s`` (default 60 s, an assumption; 0 skips the stage). Nothing is
+duration is ``protocol.rest_s`` (default 60 s, an assumption; 0 skips the stage), sampled
+every press acquisition interval (the last sample at or just past ``rest_s``). Nothing is
 imposed and nothing moves but what creeps, so the stage runs with the compaction's numerics
 (its step and inertia scaling: the quasi-static argument of the compaction holds a fortiori)
 and no damping but the paste's own. What it measures is the fact a fresh pervious concrete
@@ -49,7 +50,7 @@ def run(ctx: RunContext) -> dict:
         interval = cfg.protocol.compaction.sampling_interval_s
         progress = ctx.progress_for(NAME)
         while clock.time_s < duration - 1e-9:
-            ctx.tick(clock, min(interval, duration - clock.time_s))
+            ctx.tick(clock, interval)
             sample = base_sample(sim, clock.time_s, ctx.time_s)
             sample["surface_height_m"] = surface_height(sim, layer)
             sample["settlement_m"] = start - sample["surface_height_m"]
