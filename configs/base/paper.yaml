@@ -33,12 +33,14 @@ contact:
     stiffness_N_per_m: 5.5e10     # Table 3, k_n,inner
   effects:
     # Not in the paper: the yield stress of the paste in the normal direction, without which a
-    # loaded contact creeps for ever and the struck-off bed sinks (docs/run.md). Y is traced to
-    # the two-sphere test like Table 2: Carbopol's 42 Pa yield stress (section 5) over the
-    # bridge of the test, least squares of Y*V_u against the Bingham bridge's plastic force
-    # (python benchmarks/yield_trace.py), then scaled by K.
+    # loaded contact creeps for ever and the struck-off bed sinks (docs/run.md). Y is a base
+    # coefficient like Table 2's, scaled by K. Traced to the two-sphere test: Carbopol's 42 Pa
+    # (section 5) over the test's bridge gives 6.2e4 N/m3 (python benchmarks/yield_trace.py);
+    # calibrated with K on G0.22's published facts, as the paper calibrated Table 3, it is
+    # twice that (configs/sweeps/calibrate_G022.yaml, docs/run.md "Calibration"). The bare
+    # law: contact.effects: {}.
     paste_yield:
-      yield_base_N_per_m3: 6.2e4
+      yield_base_N_per_m3: 1.24e5
       yield_displacement_m: 1.0e-5
 
 geometry:

@@ -6,9 +6,10 @@ low-slope stretch, then an abrupt rise); and the facts of a fresh pervious concr
 paper takes for granted: it stands in the mould (near-zero slump, ACI 522R-10: settlement at
 rest ≤ 1 mm, the plate meets the pre-load once the rough struck-off top is seated, within
 ``SEATING_DIAMETERS`` of the largest particle's diameter) and stays pervious (final porosity
-≥ 0.15, ACI 522R-10's lower end, beside the mix's design void content). The cross-mix facts (limestone 9-20 needing less
-pressure than 5-12 in the final stretch, §3.2; the small influence of P/A on the glass mixes,
-§6.2) compare runs: ``compare_final_stretch`` serves them (benchmarks/validate_paper.py).
+≥ 0.15, ACI 522R-10's lower end, beside the mix's design void content). The cross-mix facts
+(limestone 9-20 needing less pressure than 5-12 in the final stretch, §3.2; the small
+influence of P/A on the glass mixes, §6.2) compare runs: ``compare_final_stretch`` serves them
+(benchmarks/validate_paper.py).
 """
 
 import numpy as np

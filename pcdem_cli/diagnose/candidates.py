@@ -79,9 +79,10 @@ def two_sphere_candidates() -> list[Candidate]:
 #: how each effect is fitted at the specimen level: one magnitude each, the shape parameters
 #: kept at their defaults, because every trial costs whole specimens. A compacted bed's paste
 #: contacts carry about 1e9-1e10 N per m³ of overlapped paste (K = 1e5 times Table 2's
-#: coefficients at the press's rates), so the per-volume magnitudes span 1e8-3e11.
+#: coefficients at the press's rates), so the per-volume magnitudes span 1e8-3e11. The paste
+#: yield's value is a base coefficient that K multiplies (like Table 2): 1e3-3e6 before K.
 SPECIMEN = {
-    "paste_yield": Candidate("paste_yield", (FittedField("yield_base_N_per_m3", 8.0, 11.5),)),
+    "paste_yield": Candidate("paste_yield", (FittedField("yield_base_N_per_m3", 3.0, 6.5),)),
     "shear_thinning": Candidate("shear_thinning", (
         FittedField("coefficient_N_per_m3", 8.0, 11.5),)),
     "capillary": Candidate("capillary", (FittedField("surface_tension_N_per_m", -2.0, 1.0),)),

@@ -29,7 +29,7 @@ from tests.protocols.conftest import SMALL, small_config
 
 HIDDEN = {"wall_adhesion": {"shear_base_N_per_m3": 1.0e11}}
 CANDIDATES = ["wall_adhesion", "capillary"]
-WEAK = {"paste_yield": {"yield_base_N_per_m3": 1.0e10}}
+WEAK = {"paste_yield": {"yield_base_N_per_m3": 1.0e5}}  # times K = 1e5
 
 
 @pytest.fixture(scope="module")

@@ -1,23 +1,23 @@
 """Does the curve depend on the numerics? Rerun the rest and the compaction with half the step and
 with half the inertia scaling, from the same struck-off specimen, and compare.
 
-The deposition is chaotic: a different step gives a different packing, whose curve differs by
-the specimen-to-specimen scatter, not by a numerical error. So the specimen is deposited and
-struck off once, copied, and only the rest and the compaction, the stages the quasi-static
-argument is about (the rest runs with the compaction's numerics), are repeated: default numerics, half the time step, half the inertia scaling (its time step
-shrinks by sqrt(2) with it). Reported: the relative change of the stress at strains 0.05, 0.10
-and 0.15, and of the strain at which the curve reaches 0.05, 0.1 and 0.5 MPa (``STRESSES_MPA``). In
-the abrupt rise a strain shift of a few thousandths changes the stress at a fixed strain by a
-factor of two, so there the stress at a strain is no measure of the numerics; the verdict uses
-the stress at the strains where the default curve is still in its low-slope stretch (d ln σ/dε
-below ``RISE_SLOPE``) and the strains at the stresses. The default numerics pass when every
-change it uses is below ``TOLERANCE``.
+The deposition is chaotic: a different step gives a different packing, whose curve differs by the
+specimen-to-specimen scatter, not by a numerical error. So the specimen is deposited and struck off
+once, copied, and only the rest and the compaction, the stages the quasi-static argument is about
+(the rest runs with the compaction's numerics), are repeated: default numerics, half the time step,
+half the inertia scaling (its time step shrinks by sqrt(2) with it). Reported: the relative change
+of the stress at strains 0.05, 0.10 and 0.15, and of the strain at which the curve reaches 0.05,
+0.1 and 0.5 MPa (``STRESSES_MPA``). In the abrupt rise a strain shift of a few thousandths changes
+the stress at a fixed strain by a factor of two, so there the stress at a strain is no measure of
+the numerics; the verdict uses the stress at the strains where the default curve is still in its
+low-slope stretch (d ln σ/dε below ``RISE_SLOPE``) and the strains at the stresses. The default
+numerics pass when every change it uses is below ``TOLERANCE``.
 
-A fourth compaction is the yardstick: the default numerics on a copy whose particles are moved
-by ``PERTURBATION_M`` at random, which changes nothing numerical. A compaction is chaotic
-(docs/run.md: the onset of the rise moves with any perturbation), so a
-numerical change no larger than the control's is not resolved by one specimen: the report
-says so, and ``benchmarks/convergence_seeds.py`` repeats the check over seeds.
+A fourth compaction is the yardstick: the default numerics on a copy whose particles are moved by
+``PERTURBATION_M`` at random, which changes nothing numerical. A compaction is chaotic
+(docs/run.md: the onset of the rise moves with any perturbation), so a numerical change no larger
+than the control's is not resolved by one specimen: the report says so, and
+``benchmarks/convergence_seeds.py`` repeats the check over seeds.
 """
 
 import copy
