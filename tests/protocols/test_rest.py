@@ -1,8 +1,8 @@
 """The fresh concrete stands: the rest stage, the paste yield that holds the bed, a particle
 that does not bounce, the porosity with the overlaps discounted.
 
-The bed tests take the session's struck-off small specimen (tests/protocols/conftest.py),
-let it come to rest for three seconds, then watch the surface layer for twenty more.
+The bed tests take the session's struck-off small specimen (tests/protocols/conftest.py) and
+watch its surface layer over twenty seconds of rest.
 """
 
 import copy
@@ -16,11 +16,11 @@ from pcdem_cli.engine.state import spheres
 from pcdem_cli.engine.walls import disk
 from pcdem_cli.protocols.specimen import observe, rest
 from pcdem_cli.protocols.specimen.numerics import mean_outer_diameter
-from pcdem_cli.protocols.specimen.scene import law_params
+from pcdem_cli.protocols.specimen.scene import law_params, set_inertia_scaling
 from pcdem_cli.protocols.specimen.stage import RunContext
 from tests.protocols.conftest import Recorder
 
-SETTLE_S, WATCH_S = 3.0, 20.0  # the small bed is still moving after its short strike-off
+WATCH_S = 20.0
 
 
 def _without_effects(cfg):
@@ -31,11 +31,10 @@ def _with_rest(cfg, seconds):
     return cfg.model_copy(update={"protocol": cfg.protocol.model_copy(update={"rest_s": seconds})})
 
 
-def _creep_after_settling(staged, cfg) -> float:
-    """Drop (m) of the surface layer over WATCH_S, after SETTLE_S of rest."""
+def _settlement(staged, cfg) -> float:
+    """Drop (m) of the surface layer over WATCH_S of rest."""
     sim = copy.deepcopy(staged.struck_sim)
     sim.set_law(cfg.contact.law, law_params(cfg, staged.numerics.core_stiffness_N_per_m))
-    rest.run(RunContext(sim, _with_rest(cfg, SETTLE_S), staged.numerics))
     result = rest.run(RunContext(sim, _with_rest(cfg, WATCH_S), staged.numerics, Recorder()))
     return result["settlement_at_rest_m"]
 
@@ -43,15 +42,15 @@ def _creep_after_settling(staged, cfg) -> float:
 def test_a_bed_with_the_paste_yield_stands_and_without_it_creeps(staged):
     """Standing: each contact layer can give at most the yield element's elastic travel, 2δ
     (a full reversal of its spring), so the surface drops less than 2δ per layer of
-    particles; without the yield the Maxwell dashpots creep for ever."""
+    particles; without the yield the bed slumps at once and its Maxwell dashpots creep on."""
     cfg = staged.cfg
     delta = cfg.contact.effects["paste_yield"].yield_displacement_m
     layers = math.ceil(cfg.geometry.mould.height_m / mean_outer_diameter(staged.pop))
     bound = 2.0 * delta * layers
-    held = _creep_after_settling(staged, cfg)
-    creeping = _creep_after_settling(staged, _without_effects(cfg))
+    held = _settlement(staged, cfg)
+    sinking = _settlement(staged, _without_effects(cfg))
     assert abs(held) < bound
-    assert creeping > 3.0 * bound
+    assert sinking > 10.0 * bound
 
 
 def test_rest_records_the_settlement_of_the_surface_layer(staged):
@@ -117,3 +116,19 @@ def test_discounted_porosity_removes_the_lens_of_two_overlapping_spheres():
     plain = observe.porosity_below(_Pair, radius, height)
     discounted = observe.porosity_discounted(_Pair, radius, height)
     assert discounted - plain == pytest.approx(lens / (math.pi * radius**2 * height), rel=1e-9)
+
+
+def test_changing_the_inertia_scaling_keeps_momentum(staged):
+    """A particle still settling at mm/s must not coast out of the bed when its inertia grows a
+    thousandfold: the velocities scale by old / new inertia."""
+    sim = copy.deepcopy(staged.struck_sim)
+    p = sim.particles
+    p.velocity[:] = 1e-3
+    p.angular_velocity[:] = 1e-2
+    momentum = p.mass_inertial[:, None] * p.velocity
+    spin = p.moment_of_inertia[:, None] * p.angular_velocity
+    set_inertia_scaling(sim, 1000.0)
+    np.testing.assert_allclose(p.mass_inertial, 1000.0 * p.mass_gravity, rtol=1e-12)
+    np.testing.assert_allclose(p.mass_inertial[:, None] * p.velocity, momentum, rtol=1e-12)
+    np.testing.assert_allclose(p.moment_of_inertia[:, None] * p.angular_velocity, spin,
+                               rtol=1e-12)
