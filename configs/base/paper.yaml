@@ -34,13 +34,13 @@ contact:
   effects:
     # Not in the paper: the yield stress of the paste in the normal direction, without which a
     # loaded contact creeps for ever and the struck-off bed sinks (docs/run.md). Y is a base
-    # coefficient like Table 2's, scaled by K. Traced to the two-sphere test: Carbopol's 42 Pa
-    # (section 5) over the test's bridge gives 6.2e4 N/m3 (python benchmarks/yield_trace.py);
-    # calibrated with K on G0.22's published facts, as the paper calibrated Table 3, it is
-    # twice that (configs/sweeps/calibrate_G022.yaml, docs/run.md "Calibration"). The bare
-    # law: contact.effects: {}.
+    # coefficient like Table 2's, scaled by K, traced to the two-sphere test as Table 2 is:
+    # Carbopol's 42 Pa (section 5) over the test's bridge gives 6.2e4 N/m3
+    # (python benchmarks/yield_trace.py). The calibration with K on G0.22's published facts
+    # keeps both (configs/sweeps/calibrate_G022.yaml, docs/run.md "Calibration").
+    # The bare law: contact.effects: {}.
     paste_yield:
-      yield_base_N_per_m3: 1.24e5
+      yield_base_N_per_m3: 6.2e4
       yield_displacement_m: 1.0e-5
 
 geometry:

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from ..config.mix import MixConfig
 from ..mix.population import build_population
-from ..protocols.specimen.numerics import choose_numerics
+from ..protocols.specimen.numerics import choose_numerics, mean_outer_diameter
 from ..protocols.specimen.run import poured_population
 
 #: wall seconds per particle-step, one Numba thread on this class of machine (G0.22, Ca0.29)
@@ -20,9 +20,10 @@ SECONDS_PER_PARTICLE_STEP = 1.0e-6
 DEPOSITION_S = 0.7
 #: settling after the cores stiffened (s; G0.22 and Ca0.29: 0.19, 0.30 after 0.1 s stiffening)
 STRIKE_OFF_SETTLE_S = 0.25
-#: the struck-off bed sinks this fraction of the mould height before the pre-load is reached
-#: (plate at the approach speed; G0.22 0.23, Ca0.29 0.42), then ~0.1 H at the press speed
-SINK_FRACTION, PRESS_FRACTION = 0.3, 0.1
+#: the plate travels about this many mean diameters from the highest particle to the pre-load
+#: (the standing bed's rough top seated; G0.22 1.1), then to the displacement stop (the standing
+#: G0.22 specimens reach the 40 mm stop)
+SEATING_DIAMETERS = 1.1
 #: particles left after the strike-off per particle poured (G0.22 0.66, Ca0.29 0.60)
 KEPT_FRACTION = 0.65
 
@@ -40,15 +41,15 @@ def estimate(cfg: MixConfig) -> CostEstimate:
     n_poured = poured_population(cfg, pop).particles_to_generate
     numerics = choose_numerics(cfg, pop)
     dep, so, comp = cfg.protocol.deposition, cfg.protocol.strike_off, cfg.protocol.compaction
-    height = cfg.geometry.mould.height_m
     t_dep = min(max(DEPOSITION_S, dep.min_time_s), dep.max_time_s)
     t_so = so.stiffening_time_s + min(max(STRIKE_OFF_SETTLE_S, so.settle_min_time_s),
                                       so.settle_max_time_s)
     approach = max(comp.approach_speed_m_per_s, comp.speed_m_per_s)
-    travel = min(PRESS_FRACTION * height, comp.stop_displacement_m)
-    t_comp = SINK_FRACTION * height / approach + travel / comp.speed_m_per_s
+    seating = SEATING_DIAMETERS * mean_outer_diameter(pop)
+    t_comp = seating / approach + comp.stop_displacement_m / comp.speed_m_per_s
     stages = ((n_poured, t_dep, numerics.settling.dt_s),
               (KEPT_FRACTION * n_poured, t_so, numerics.strike_off.dt_s),
+              (KEPT_FRACTION * n_poured, cfg.protocol.rest_s, numerics.compaction.dt_s),
               (KEPT_FRACTION * n_poured, t_comp, numerics.compaction.dt_s))
     steps = sum(t / dt for _, t, dt in stages)
     particle_steps = sum(n * t / dt for n, t, dt in stages)

@@ -1,5 +1,4 @@
-"""The shipped paste yield comes from Carbopol's 42 Pa through the two-sphere test: the trace,
-times the factor the calibration on G0.22 found."""
+"""The shipped paste yield is the trace of Carbopol's 42 Pa through the two-sphere test."""
 
 import numpy as np
 import pytest
@@ -20,13 +19,9 @@ def test_the_trace_is_the_least_squares_yield_of_the_bridges_plastic_force():
     assert 1e4 < y < 1e6  # Table 2's magnitudes: a Carbopol bridge carries millinewtons
 
 
-#: the shipped Y over the trace: the calibration on G0.22's facts (docs/run.md, "Calibration")
-CALIBRATED_OVER_TRACED = 2.0
-
-
-def test_paper_yaml_ships_the_calibrated_multiple_of_the_traced_yield():
+def test_paper_yaml_ships_the_traced_yield_scaled_by_K():
+    """The calibration on G0.22's facts kept the trace (docs/run.md, "Calibration")."""
     cfg = load_config(CONFIGS / "G022.yaml")
     shipped = cfg.contact.effects["paste_yield"].yield_base_N_per_m3
-    traced = traced_yield_base()[0]
-    assert shipped == pytest.approx(CALIBRATED_OVER_TRACED * traced, rel=0.01)
+    assert shipped == pytest.approx(traced_yield_base()[0], rel=0.01)
     assert np.isclose(cfg.contact.scaling_K, 1e5)
