@@ -1,8 +1,9 @@
 """The fresh concrete stands: the rest stage, the paste yield that holds the bed, a particle
 that does not bounce, the porosity with the overlaps discounted.
 
-The bed tests take the session's struck-off small specimen (tests/protocols/conftest.py) and
-watch its surface layer over twenty seconds of rest.
+The standing test is a column of three G0.22 particles, against the yield element's closed
+form; the rest stage's tests take the session's struck-off small specimen
+(tests/protocols/conftest.py).
 """
 
 import copy
@@ -10,17 +11,18 @@ import math
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
 
 from pcdem_cli.engine.simulation import Simulation
 from pcdem_cli.engine.state import spheres
 from pcdem_cli.engine.walls import disk
+from pcdem_cli.laws.geometry import paste_overlap_volume
 from pcdem_cli.protocols.specimen import observe, rest
 from pcdem_cli.protocols.specimen.numerics import mean_outer_diameter
 from pcdem_cli.protocols.specimen.scene import law_params, set_inertia_scaling
 from pcdem_cli.protocols.specimen.stage import RunContext
-from tests.protocols.conftest import Recorder
 
-WATCH_S = 20.0
+RADIUS, LAYER = 9.0e-3, 0.92e-3  # G0.22's glass core and paste layer (m)
 
 
 def _without_effects(cfg):
@@ -31,26 +33,52 @@ def _with_rest(cfg, seconds):
     return cfg.model_copy(update={"protocol": cfg.protocol.model_copy(update={"rest_s": seconds})})
 
 
-def _settlement(staged, cfg) -> float:
-    """Drop (m) of the surface layer over WATCH_S of rest."""
-    sim = copy.deepcopy(staged.struck_sim)
-    sim.set_law(cfg.contact.law, law_params(cfg, staged.numerics.core_stiffness_N_per_m))
-    result = rest.run(RunContext(sim, _with_rest(cfg, WATCH_S), staged.numerics, Recorder()))
-    return result["settlement_at_rest_m"]
+def _column(cfg, n: int, seconds: float, dt: float = 1.0e-4):
+    """A column of ``n`` coated G0.22 particles on the bottom, touching, left under gravity
+    for ``seconds``; returns (the top particle's drop (m), one particle's weight (N))."""
+    outer = RADIUS + LAYER
+    z = outer + 2.0 * outer * np.arange(n)
+    p = spheres(np.column_stack([np.zeros(n), np.zeros(n), z]), RADIUS, 2570.0,
+                layer_thickness=LAYER, layer_density=2100.0)
+    sim = Simulation(p, [disk((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), 0.1)], law=cfg.contact.law,
+                     params=law_params(cfg, 3.0e6), dt=dt, skin=2.0e-3)
+    sim.run(int(round(seconds / dt)))
+    return z[-1] - float(sim.particles.position[:, 2].max()), float(p.mass_gravity[0]) * 9.81
 
 
-def test_a_bed_with_the_paste_yield_stands_and_without_it_creeps(staged):
-    """Standing: each contact layer can give at most the yield element's elastic travel, 2δ
-    (a full reversal of its spring), so the surface drops less than 2δ per layer of
-    particles; without the yield the bed slumps at once and its Maxwell dashpots creep on."""
+def _holding_overlap(cfg, load: float, wall: bool) -> float:
+    """Overlap u* at which the yield force Y·K·V_u(u*) carries ``load``."""
+    y = cfg.contact.effects["paste_yield"].yield_base_N_per_m3 * cfg.contact.scaling_K
+    r_j, t_j = (0.0, 0.0) if wall else (RADIUS, LAYER)
+    return brentq(lambda u: y * paste_overlap_volume(u, RADIUS, LAYER, r_j, t_j, wall) - load,
+                  1e-12, LAYER)
+
+
+def test_a_column_with_the_paste_yield_stands_and_without_it_sinks(small_cfg):
+    """Three particles on the bottom, 20 s under gravity. With the yield each contact stops
+    once Y·V_u carries what lies above it, give or take the yield spring's travel (at most
+    2δ, a full reversal): the column's drop is bounded by Σ (u*_k + 2δ). Without the yield the
+    Maxwell dashpots creep on under the same loads and the column sinks far past that bound."""
+    delta = small_cfg.contact.effects["paste_yield"].yield_displacement_m
+    held, weight = _column(small_cfg, 3, 20.0)
+    bound = (_holding_overlap(small_cfg, 3.0 * weight, wall=True)
+             + _holding_overlap(small_cfg, 2.0 * weight, wall=False)
+             + _holding_overlap(small_cfg, weight, wall=False) + 3 * 2.0 * delta)
+    sinking, _ = _column(_without_effects(small_cfg), 3, 20.0)
+    assert 0.0 < held < bound  # measured: 0.12 mm
+    assert sinking > 4.0 * bound  # measured: 1.05 mm against a bound of 0.18 mm
+
+
+def test_the_struck_off_bed_stands_through_its_rest(staged):
+    """The small specimen's bed: after its first seconds (a few dozen spheres rearrange once
+    the short strike-off ends) its surface layer moves less than 2δ per layer of particles."""
     cfg = staged.cfg
     delta = cfg.contact.effects["paste_yield"].yield_displacement_m
     layers = math.ceil(cfg.geometry.mould.height_m / mean_outer_diameter(staged.pop))
-    bound = 2.0 * delta * layers
-    held = _settlement(staged, cfg)
-    sinking = _settlement(staged, _without_effects(cfg))
-    assert abs(held) < bound
-    assert sinking > 10.0 * bound
+    sim = copy.deepcopy(staged.struck_sim)
+    rest.run(RunContext(sim, _with_rest(cfg, 3.0), staged.numerics))
+    result = rest.run(RunContext(sim, _with_rest(cfg, 20.0), staged.numerics))
+    assert abs(result["settlement_at_rest_m"]) < 2.0 * delta * layers
 
 
 def test_rest_records_the_settlement_of_the_surface_layer(staged):
