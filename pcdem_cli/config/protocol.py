@@ -69,11 +69,11 @@ class CompactionConfig(StrictModel):
     """The press test of §2.4."""
 
     press_speed_mm_per_min: Positive = Field(20.0, description="plate speed (§2.4: 3.33e-4 m/s)")
-    approach_speed_mm_per_min: Positive = Field(
-        20.0,
-        description="plate speed until the pre-load is reached; the paper's protocol is one "
-        "speed throughout (§2.4). Faster is a deviation (testing machines often approach "
-        "faster; the paste is rate-dependent and keeps its trace); at or below "
+    approach_speed_mm_per_min: Positive | None = Field(
+        None,
+        description="plate speed until the pre-load is reached; unset: the press speed, the "
+        "paper's one speed throughout (§2.4). Faster is a deviation (testing machines often "
+        "approach faster; the paste is rate-dependent and keeps its trace); at or below "
         "press_speed_mm_per_min the plate approaches at the test speed",
     )
     preload_MPa: Positive = Field(0.0127, description="measurement starts at this stress (§2.4)")
@@ -87,8 +87,9 @@ class CompactionConfig(StrictModel):
 
     @property
     def approach_speed_m_per_s(self) -> float:
-        """Never slower than the test itself."""
-        return max(self.approach_speed_mm_per_min, self.press_speed_mm_per_min) * MM * PER_MIN
+        """The press speed unless set; never slower than the test itself."""
+        approach = self.approach_speed_mm_per_min or self.press_speed_mm_per_min
+        return max(approach, self.press_speed_mm_per_min) * MM * PER_MIN
 
     @property
     def preload_Pa(self) -> float:

@@ -1,11 +1,11 @@
 """Compaction (§2.4, §6.1): the Ø95 mm plate descends at the press speed into the specimen.
 
 The plate starts on the highest particle and, while it touches nothing, follows the top of
-the bed down (the press's travel through air carries no load and is not simulated; the bed
-may still be sinking under its own weight, the paste being a Maxwell fluid). It approaches at
-``approach_speed_mm_per_min`` until the load reaches the pre-load, then moves at the press
-speed, as a testing machine does; the curve starts at the pre-load, so the approach only
-shortens the simulated time. Every
+the bed down (the press's travel through air carries no load and is not simulated; without
+the paste's yield the bed would still be sinking under its own weight). It moves at the press
+speed throughout, as §2.4 describes, unless ``approach_speed_mm_per_min`` sets a faster
+approach until the load reaches the pre-load (a deviation: the curve starts at the pre-load,
+but the rate-dependent paste keeps the approach's trace). Every
 ``sampling_interval_s`` (0.2 s, the press's acquisition) the plate's load and position are
 recorded with the state of the bed. Displacement is counted from the mould top (the struck-off
 specimen height H = 200 mm), as the press's transducer would after zeroing on the specimen.
