@@ -6,6 +6,11 @@ Deposits and strikes off one specimen of CONFIG (default configs/G022.yaml) once
 rest stage on copies of it: the shipped model, Table 3's tangential Yield unscaled
 (V_u·1e6 N/m³), no normal yield, and neither (the printed law). Prints the settlement of the
 surface layer of each as a Markdown table (docs/run.md, "The bed stands").
+
+The copies keep their contact histories (only the parameter row changes), so every variant
+starts from the same loaded contacts; "no normal yield" is a yield of 1e-12 N/m³, which keeps
+the history layout (switching the law would restart every contact from a clean history and
+make any bed slump).
 """
 
 import argparse
@@ -20,6 +25,7 @@ from pcdem_cli.protocols.specimen.scene import law_params
 from pcdem_cli.protocols.specimen.stage import RunContext
 
 UNSCALED_TANGENTIAL = 1.0e6  # Table 3's Yield, N/m³, before K
+NO_YIELD = 1.0e-12  # N/m³: the yield removed, its history slot kept
 
 
 def variants(cfg):
@@ -27,15 +33,17 @@ def variants(cfg):
     contact = cfg.contact
     unscaled = contact.tangential.model_copy(
         update={"yield_base_N_per_m3": UNSCALED_TANGENTIAL / contact.scaling_K})
+    no_yield = {"paste_yield": contact.effects["paste_yield"].model_copy(
+        update={"yield_base_N_per_m3": NO_YIELD})}
 
     def with_contact(**update):
         return cfg.model_copy(update={"contact": contact.model_copy(update=update)})
 
     return [("shipped: normal yield, tangential Yield × K", cfg),
             ("tangential Yield unscaled (V_u·1e6 N/m³)", with_contact(tangential=unscaled)),
-            ("no normal yield", with_contact(effects={})),
+            ("no normal yield", with_contact(effects=no_yield)),
             ("neither (the printed law, Table 3 read unscaled)",
-             with_contact(tangential=unscaled, effects={}))]
+             with_contact(tangential=unscaled, effects=no_yield))]
 
 
 def main() -> None:
@@ -57,7 +65,7 @@ def main() -> None:
         variant = variant.model_copy(update={"protocol": variant.protocol.model_copy(
             update={"rest_s": args.rest})})
         twin = copy.deepcopy(sim)
-        twin.set_law(variant.contact.law, law_params(variant, numerics.core_stiffness_N_per_m))
+        twin.params[:] = law_params(variant, numerics.core_stiffness_N_per_m)
         started = time.perf_counter()
         result = rest.run(RunContext(twin, variant, numerics))
         print(f"| {label} | {result['settlement_at_rest_m'] * 1e3:.3f} | "
