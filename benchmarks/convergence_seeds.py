@@ -3,9 +3,9 @@
 Usage: python benchmarks/convergence_seeds.py CONFIG [--seeds 1 2 3 4 5 6] [--out DIR]
                                               [--jobs 2] [--reuse] [--no-control] [--quarter]
 
-For each seed (``numerics.seed`` = seed), deposits and strikes off one specimen and compacts
-copies of it, as ``pcdem run --check-convergence`` does: default numerics, half the time step,
-half the inertia scaling (its step shrinks by sqrt(2) with it), and, as a control, the default
+For each seed (``numerics.seed`` = seed), deposits and strikes off one specimen, and rests and
+compacts copies of it, as ``pcdem run --check-convergence`` does: default numerics, half the
+time step, half the inertia scaling (its step shrinks by sqrt(2) with it), and, as a control, the default
 numerics on a copy whose positions are moved by 1e-9 m at random: that is no numerical change
 at all, so what it changes is the chaotic scatter of one specimen, the yardstick for the others.
 Per variant it prints the mean stress at strains 0.05, 0.10, 0.15 and the strain at 0.1 and 0.5 MPa
@@ -58,7 +58,7 @@ def run_seed(config: str, seed: int, control: bool, quarter: bool = False) -> di
     from pcdem_cli.config.loader import load_config
     from pcdem_cli.measure.plate_record import press_test, simulated_curve
     from pcdem_cli.measure.press_curve import strain_at_stress, stress_at_strain
-    from pcdem_cli.protocols.specimen import compaction, deposition, strike_off
+    from pcdem_cli.protocols.specimen import compaction, deposition, rest, strike_off
     from pcdem_cli.protocols.specimen.convergence import MemoryRecord
     from pcdem_cli.protocols.specimen.run import prepare
     from pcdem_cli.protocols.specimen.stage import RunContext
@@ -79,8 +79,9 @@ def run_seed(config: str, seed: int, control: bool, quarter: bool = False) -> di
             twin.particles.position[:] += rng.normal(0.0, PERTURBATION_M,
                                                      twin.particles.position.shape)
         record = MemoryRecord()
-        result = compaction.run(RunContext(twin, cfg, dataclasses.replace(
-            numerics, compaction=stage), record), pop)
+        twin_ctx = RunContext(twin, cfg, dataclasses.replace(numerics, compaction=stage), record)
+        rest.run(twin_ctx)  # the rest shares the compaction's numerics
+        result = compaction.run(twin_ctx, pop)
         series = record.arrays(compaction.NAME)
         curve = simulated_curve(series, test)
         t = series["stage_time_s"]
