@@ -4,19 +4,18 @@ Usage: python benchmarks/convergence_seeds.py CONFIG [--seeds 1 2 3 4 5 6] [--ou
                                               [--jobs 2] [--reuse] [--no-control] [--quarter]
 
 For each seed (``numerics.seed`` = seed), deposits and strikes off one specimen, and rests and
-compacts copies of it, as ``pcdem run --check-convergence`` does: default numerics, half the
-time step, half the inertia scaling (its step shrinks by sqrt(2) with it), and, as a control, the default
-numerics on a copy whose positions are moved by 1e-9 m at random: that is no numerical change
-at all, so what it changes is the chaotic scatter of one specimen, the yardstick for the others.
-Per variant it prints the mean stress at strains 0.05, 0.10, 0.15 and the strain at 0.1 and 0.5 MPa
-(STRESSES_MPA, the rise read along the strain axis) over the seeds that reached
-them, the change of the mean against the default with its standard error from the paired
-per-seed differences, and the same for the plate displacement at the pre-load (where the strain
-axis starts) and for the mean plate load over the compaction's 10-14 s (``APPROACH_WINDOW_S``,
-the plate approaching the bed; a G0.22 bed reaches the pre-load after 13-23 s). ``--quarter``
-adds a quarter of the time step. Seeds run in ``--jobs`` processes, one Numba thread each; each
-seed's result is kept in ``OUT/seed_<s>.json`` (``--reuse`` reads it back instead of running).
-"""
+compacts copies of it, as ``pcdem run --check-convergence`` does: default numerics, half the time
+step, half the inertia scaling (its step shrinks by sqrt(2) with it), and, as a control, the default
+numerics on a copy whose positions are moved by 1e-9 m at random: that is no numerical change at
+all, so what it changes is the chaotic scatter of one specimen, the yardstick for the others. Per
+variant it prints the mean stress at strains 0.05, 0.10, 0.15 and the strain at 0.1 and 0.5 MPa
+(STRESSES_MPA, the rise read along the strain axis) over the seeds that reached them, the change of
+the mean against the default with its standard error from the paired per-seed differences, and the
+same for the plate displacement at the pre-load (where the strain axis starts) and for the mean
+plate load over the compaction's 10-14 s (``APPROACH_WINDOW_S``, the plate approaching the bed; a
+G0.22 bed reaches the pre-load after 13-23 s). ``--quarter`` adds a quarter of the time step. Seeds
+run in ``--jobs`` processes, one Numba thread each; each seed's result is kept in
+``OUT/seed_<s>.json`` (``--reuse`` reads it back instead of running)."""
 
 import argparse
 import copy
