@@ -88,9 +88,9 @@ def set_inertia_scaling(sim, factor: float) -> None:
     """Inertial mass and moment = factor × true ones (the weight keeps the true mass).
 
     Momentum is kept: the velocities scale by old / new inertia. Keeping the velocities instead
-    would hand a particle still settling at a few mm/s a thousand times its momentum while
-    gravity decelerates it only at g / factor, so it would coast upwards out of a bed at rest
-    (seen at the switch from the strike-off's scaling to the compaction's)."""
+    would hand a particle still settling at a few mm/s 190-1100 times its momentum (G0.22,
+    Ca0.29) while gravity decelerates it only at g / factor, so it would coast upwards out of a
+    bed at rest (seen at the switch from the strike-off's scaling to the compaction's)."""
     p = sim.particles
     ratio = p.mass_inertial / (p.mass_gravity * factor)
     p.velocity *= ratio[:, None]
