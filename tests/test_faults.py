@@ -29,7 +29,7 @@ from tests.conftest import CONFIGS, ROOT, pcdem_main
 from tests.protocols.conftest import BASE, SMALL, merged
 from tests.sweep.conftest import write_sweep
 
-SLOW = merged(SMALL, {"protocol": {"compaction": {"press_speed_mm_per_min": 120.0,
+SLOW = merged(SMALL, {"protocol": {"compaction": {"press_speed_mm_per_min": 40.0,
                                                    "stop_displacement_mm": 20.0}}})
 
 

@@ -9,11 +9,17 @@ Layout::
     /<stage>/snapshots/<k> group per snapshot, attrs time_s; datasets positions_m (n, 3),
                            radii_m (n,), core_radii_m (n,), velocities_m_per_s (n, 3)
 
-Robust to interruption: every append ends with a flush, so a run stopped by Ctrl-C, a crash or a
-kill leaves a file whose recorded samples can be read; ``status`` says how it ended.
+Robust to interruption: samples are buffered in memory and written (and the file flushed) at
+least every ``FLUSH_EVERY_S`` of wall time, at every snapshot and when the file is closed, so a
+run stopped by Ctrl-C or an error keeps every sample it took, and a killed one (SIGKILL, power
+loss) keeps a readable file with all but the last ``FLUSH_EVERY_S`` of samples; ``status`` says
+how it ended. Why buffered: h5py costs about 0.3 ms per dataset per write, and a specimen has
+~20 series, so writing each of ~1 300 samples on its own took 11 s of a 63 s G0.22 run; a
+block of samples costs the same as one.
 """
 
 import json
+import time
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -26,13 +32,19 @@ from ..provenance import config_hash, resolved_config, versions
 
 FORMAT = 1
 CHUNK = 256  # samples per chunk of a series
+#: longest wall time, s, that a sample waits in memory before it is written
+FLUSH_EVERY_S = 1.0
 
 
 class RunFile:
     """Writer; use as a context manager (status becomes "finished", or "interrupted")."""
 
-    def __init__(self, path: Path, cfg, seed: int, numerics: dict):
+    def __init__(self, path: Path, cfg, seed: int, numerics: dict,
+                 flush_every_s: float = FLUSH_EVERY_S):
         self.h5 = h5py.File(path, "w")
+        self.flush_every_s = flush_every_s
+        self._pending: dict[str, dict[str, list[float]]] = {}
+        self._written_at = time.monotonic()
         attrs = self.h5.attrs
         attrs["pcdem_format"] = FORMAT
         attrs["config_yaml"] = yaml.safe_dump(resolved_config(cfg), sort_keys=False)
@@ -44,19 +56,33 @@ class RunFile:
         self.h5.flush()
 
     def append(self, stage: str, sample: dict[str, float]) -> None:
-        """One sample of every series of ``stage`` (the same keys each time)."""
-        group = self.h5.require_group(f"{stage}/series")
+        """One sample of every series of ``stage`` (the same keys each time); written with the
+        samples before it once ``flush_every_s`` has passed since the last write."""
+        pending = self._pending.setdefault(stage, {})
         for name, value in sample.items():
-            if name not in group:
-                group.create_dataset(
-                    name, shape=(0,), maxshape=(None,), chunks=(CHUNK,), dtype="f8"
-                )
-            ds = group[name]
-            ds.resize((ds.shape[0] + 1,))
-            ds[-1] = value
+            pending.setdefault(name, []).append(float(value))
+        if time.monotonic() - self._written_at >= self.flush_every_s:
+            self.write_pending()
+
+    def write_pending(self) -> None:
+        """Write the buffered samples of every stage and flush the file."""
+        for stage, pending in self._pending.items():
+            group = self.h5.require_group(f"{stage}/series")
+            for name, values in pending.items():
+                if name not in group:
+                    group.create_dataset(
+                        name, shape=(0,), maxshape=(None,), chunks=(CHUNK,), dtype="f8"
+                    )
+                ds = group[name]
+                n = ds.shape[0]
+                ds.resize((n + len(values),))
+                ds[n:] = values
+        self._pending = {}
         self.h5.flush()
+        self._written_at = time.monotonic()
 
     def snapshot(self, stage: str, time_s: float, arrays: dict[str, np.ndarray]) -> None:
+        self.write_pending()
         group = self.h5.require_group(f"{stage}/snapshots")
         snap = group.create_group(f"{len(group):05d}")
         snap.attrs["time_s"] = time_s
@@ -71,8 +97,11 @@ class RunFile:
 
     def close(self, status: str) -> None:
         if self.h5.id.valid:
-            self.h5.attrs["status"] = status
-            self.h5.close()
+            try:
+                self.write_pending()
+            finally:  # a full disk must still leave the status written where it can be
+                self.h5.attrs["status"] = status
+                self.h5.close()
 
     def __enter__(self):
         return self

@@ -63,10 +63,12 @@ def test_every_effect_module_is_registered_and_chained():
     modules = {m.name for m in pkgutil.iter_modules(effects.__path__)} - {
         "chain", "common", "registry"}
     assert modules == set(registry.effect_names())
-    # every registered effect sits in a slot the compiled chain calls
+    # every registered effect sits in a slot the compiled chain calls (its apply, compiled
+    # again for inlining)
     slots = (chain._S0, chain._S1, chain._S2, chain._S3, chain._S4, chain._S5, chain._S6,
              chain._S7)
-    assert slots[: chain.N_EFFECTS] == tuple(e.apply for e in registry.EFFECTS)
+    assert tuple(s.py_func for s in slots[: chain.N_EFFECTS]) == tuple(
+        e.apply.py_func for e in registry.EFFECTS)
     assert chain.N_EFFECTS <= chain.MAX_EFFECTS
 
 

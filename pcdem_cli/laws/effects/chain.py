@@ -12,10 +12,16 @@ over different effect sets cannot be cached reliably, and passing functions as a
 one specialisation per function object. A fixed chain compiles once, caches, and switching an
 effect on or off, or changing its values, only changes the packed float row (``registry.
 pack_effects``): no recompilation, and an off effect costs one load and one predictable branch.
+
+The chain and every effect's ``apply`` are inlined into the caller (``contact_force``, itself
+inlined into the engine's loops), as the laws are: called as functions they cost 53 ns per
+contact on the struck-off Ca0.29 pair list even with every effect off, 0.4 ms of a 1.27 ms
+pair kernel; inlined, the same results bit for bit (benchmarks/law_cost.py).
 """
 
 from numba import njit
 
+from ...jit import INLINE
 from . import registry
 
 HEADER = registry.HEADER
@@ -27,12 +33,12 @@ if N_EFFECTS > MAX_EFFECTS:
     raise RuntimeError(f"{N_EFFECTS} effects registered; raise MAX_EFFECTS to at least that")
 
 
-@njit(cache=True)
+@njit(**INLINE)
 def _unused_slot(c, f, params, hist):
     return f
 
 
-_S0, _S1, _S2, _S3, _S4, _S5, _S6, _S7 = tuple(e.apply for e in COMPILED) + (_unused_slot,) * (
+_S0, _S1, _S2, _S3, _S4, _S5, _S6, _S7 = tuple(njit(**INLINE)(e.apply.py_func) for e in COMPILED) + (_unused_slot,) * (
     MAX_EFFECTS - N_EFFECTS
 )
 
@@ -43,7 +49,7 @@ def _offsets(params, k):
     return int(params[HEADER * k]), int(params[HEADER * k + 1])
 
 
-@njit(cache=True)
+@njit(cache=True, **INLINE)
 def apply_effects(c, f, params, hist):
     """Add every enabled effect to the forces ``f`` = (fn, ftx, fty, ftz, mx, my, mz), in chain
     order; one guarded call each. ``c`` is the contact (``laws.contract.Contact``); (mx, my, mz)
