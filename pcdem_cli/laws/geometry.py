@@ -32,20 +32,37 @@ def cap_volume(radius, height):
 
 
 @njit(cache=True)
+def _lens_times_12d(a, b, d):
+    """12·d times the volume common to two spheres of radii a, b whose centres are d apart.
+
+    Between tangency and inclusion (|a - b| < d < a + b) the lens is
+    V = π·h²·(d² + 2·d·(a + b) - 3·(a - b)²) / (12·d) with h = a + b - d, the two caps of Eq. 3
+    summed in closed form; returned without the division so that the four lenses of V_u
+    share one (``paste_overlap_volume``: this is the engine's most frequent formula).
+    """
+    h = a + b - d
+    if h <= 0.0:
+        return 0.0
+    diff = a - b
+    if d <= abs(diff):
+        r = min(a, b)
+        return 16.0 * math.pi * d * r**3
+    return math.pi * h * h * (d * d + 2.0 * d * (a + b) - 3.0 * diff * diff)
+
+
+@njit(cache=True)
 def lens_volume(a, b, d):
     """Volume common to two spheres of radii a, b whose centres are d apart.
 
     Equal to the sum of the two caps cut off by the radical plane (Eq. 3): the plane lies at
-    d_a = (d² + a² - b²) / (2d) from the centre of sphere a.
+    d_a = (d² + a² - b²) / (2d) from the centre of sphere a (tests/laws/test_geometry.py).
     """
     if d >= a + b:
         return 0.0
     if d <= abs(a - b):
         r = min(a, b)
         return 4.0 / 3.0 * math.pi * r**3
-    d_a = (d * d + a * a - b * b) / (2.0 * d)
-    d_b = d - d_a
-    return cap_volume(a, a - d_a) + cap_volume(b, b - d_b)
+    return _lens_times_12d(a, b, d) / (12.0 * d)
 
 
 @njit(cache=True)
@@ -67,5 +84,8 @@ def paste_overlap_volume(u, r_i, t_i, r_j, t_j, wall):
         return cap_volume(big_i, u) - cap_volume(r_i, u - t_i)
     big_j = r_j + t_j
     d = big_i + big_j - u
-    volume = lens_volume(big_i, big_j, d) - lens_volume(r_i, big_j, d) - lens_volume(big_i, r_j, d)
-    return volume + lens_volume(r_i, r_j, d)
+    if d <= 0.0:
+        return 0.0  # coincident centres: no contact geometry (cannot arise from a contact)
+    twelve_d_volume = (_lens_times_12d(big_i, big_j, d) - _lens_times_12d(r_i, big_j, d)
+                       - _lens_times_12d(big_i, r_j, d) + _lens_times_12d(r_i, r_j, d))
+    return twelve_d_volume / (12.0 * d)

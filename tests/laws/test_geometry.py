@@ -1,8 +1,11 @@
 """Overlapped paste volume (Eqs. 3-4, cores discounted) against direct numerical integration."""
 
 import math
+from fractions import Fraction
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.integrate import quad
 
 from pcdem_cli.laws.geometry import (
@@ -84,3 +87,40 @@ def test_zone_boundary_and_gap():
     assert core_contact_overlap(3e-4, 1e-4, True) == pytest.approx(3e-4)
     assert paste_overlap_volume(-1e-6, 4e-3, 3e-4, 4e-3, 3e-4, False) == 0.0
     assert paste_overlap_volume(0.0, 4e-3, 3e-4, 4e-3, 3e-4, True) == 0.0
+
+
+
+def _caps_lens_over_pi(a, b, d):
+    """The lens over π as the two caps of the radical plane (Eq. 3), in exact rational
+    arithmetic (Fraction arguments), with the tangency and inclusion cases."""
+    if d >= a + b:
+        return Fraction(0)
+    if d <= abs(a - b):
+        return Fraction(4, 3) * min(a, b) ** 3
+    d_a = (d * d + a * a - b * b) / (2 * d)
+    h_a, h_b = a - d_a, b - (d - d_a)
+    return h_a * h_a * (3 * a - h_a) / 3 + h_b * h_b * (3 * b - h_b) / 3
+
+
+@settings(max_examples=300, deadline=None)
+@given(r_i=st.floats(1e-3, 1e-2), r_j=st.floats(1e-3, 1e-2), t_i=st.floats(1e-5, 1e-3),
+       t_j=st.floats(1e-5, 1e-3), fraction=st.floats(0.0, 1.6))
+def test_closed_form_volume_equals_the_exact_cap_form(r_i, r_j, t_i, t_j, fraction):
+    """V_u from the closed-form lenses (one division) equals the four-lens cap form of Eq. 3
+    evaluated exactly, in the paste, at the cores' touching and past it (fraction > 1)."""
+    u = fraction * (t_i + t_j)
+    big_i, big_j = r_i + t_i, r_j + t_j
+    d = big_i + big_j - u
+    R = [Fraction(x) for x in (r_i, big_i, r_j, big_j, d)]
+    core_i, outer_i, core_j, outer_j, dist = R
+    exact = (_caps_lens_over_pi(outer_i, outer_j, dist) - _caps_lens_over_pi(core_i, outer_j, dist)
+             - _caps_lens_over_pi(outer_i, core_j, dist) + _caps_lens_over_pi(core_i, core_j, dist))
+    expected = math.pi * float(exact)
+    # the kernel's overlap h = R_i + R_j - d is rounded in float (a few ulp of d): dV/dh is the
+    # lens's cross-section, at most π·2·R·u, which bounds what that rounding may change
+    rounding = 16.0 * math.ulp(d) * math.pi * 2.0 * max(big_i, big_j) * u
+    assert paste_overlap_volume(u, r_i, t_i, r_j, t_j, False) == pytest.approx(
+        expected, rel=1e-9, abs=rounding + 1e-30)
+    assert lens_volume(big_i, big_j, d) == pytest.approx(
+        math.pi * float(_caps_lens_over_pi(outer_i, outer_j, dist)), rel=1e-9,
+        abs=rounding + 1e-30)
