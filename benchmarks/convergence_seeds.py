@@ -38,11 +38,10 @@ APPROACH_WINDOW_S = (10.0, 14.0)
 def variants(numerics, control: bool, quarter: bool = False) -> dict:
     c = numerics.compaction
     out = {"default": (c, False),
-           "half time step": (dataclasses.replace(c, dt_s=0.5 * c.dt_s), False),
-           "half inertia scaling": (dataclasses.replace(c, mass_scaling=0.5 * c.mass_scaling,
-                                                        dt_s=c.dt_s / math.sqrt(2.0)), False)}
+           "half time step": (c.with_step(0.5), False),
+           "half inertia scaling": (c.with_inertia(0.5), False)}
     if quarter:
-        out["quarter time step"] = (dataclasses.replace(c, dt_s=0.25 * c.dt_s), False)
+        out["quarter time step"] = (c.with_step(0.25), False)
     if control:
         out[CONTROL] = (c, True)
     return out

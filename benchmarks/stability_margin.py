@@ -281,7 +281,7 @@ def main() -> None:
     strike_off.run(ctx)
     # the margins the compaction will see on this bed: its inertia scaling and step
     probe = copy.deepcopy(sim)
-    set_inertia_scaling(probe, c.mass_scaling)
+    set_inertia_scaling(probe, c.mass_scaling, c.scaling_diameter_m)
     probe.dt = c.dt_s
     report(f"end of strike-off (n = {sim.particles.n}), with the compaction's inertia", probe,
            c.dt_s, c.spring_limit_s, 0)

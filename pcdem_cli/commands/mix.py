@@ -5,7 +5,6 @@ from pathlib import Path
 
 import typer
 
-from ..analysis.grading_plot import plot_grading
 from ..config import load_config
 from ..io.output_dir import TABLES_FREE_BYTES, check_output_dir
 from ..io.tables import markdown, write_csv
@@ -71,6 +70,9 @@ def _human(summary: dict, rows: list[dict]) -> str:
 
 
 def _write_outputs(out: Path, cfg, pop, summary: dict) -> None:
+    # imported here: matplotlib is ~0.5 s that the other commands need not pay at start-up
+    from ..analysis.grading_plot import plot_grading
+
     out.mkdir(parents=True, exist_ok=True)
     rows = class_rows(pop)
     write_csv(out / "population.csv", rows)

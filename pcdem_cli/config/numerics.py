@@ -27,8 +27,9 @@ class TimeStepConfig(StrictModel):
         gt=0.0,
         le=1.0,
         description="fraction of the stable step of the stiffest pair on the lightest particle "
-        "(covers up to 1/s² such contacts on one particle; at 0.3 a G0.22 compaction stops on "
-        "the energy check at strain 0.05 although linearly stable: docs/run.md, Convergence)",
+        "(covers up to 1/s² such contacts on one particle: 25 at 0.2, the 12 of the densest "
+        "packing guaranteed; 0.3 covers 11, was measured stable and converged on six G0.22 "
+        "seeds and one Ca0.29, and takes 1.5 times fewer steps: docs/run.md, Numerics)",
     )
     fixed_s: Positive | None = Field(None, description="the step when policy is 'fixed'")
 
@@ -44,6 +45,12 @@ class MassScalingConfig(StrictModel):
     factor: float | None = Field(None, ge=1.0, description="inertia factor when policy is 'fixed'")
     max_inertial_number: Positive = Field(
         1.0e-3, description="auto picks the largest factor keeping I below this at the pre-load"
+    )
+    by_size: bool = Field(
+        True,
+        description="scale each size class by f·(d̄/d)², so that its own inertial number "
+        "γ̇·d·sqrt(ρ·f_d/P) meets the bound (never below 1); false: one factor f for every "
+        "size (the largest classes then exceed the bound by d/d̄)",
     )
 
     @model_validator(mode="after")

@@ -21,9 +21,13 @@ Nothing is accumulated here: each pair writes only its own row of ``force``, ``m
 ft, then M) and ``arm``, so the loop is free of races; ``integrate.advance_particles`` gathers
 them per particle in a fixed order.
 
-A listed pair that is not in contact (u <= 0 and state 0) costs only the distance test. A new
-contact forms only at u > 0; an existing one is kept down to u = -reach (cohesive laws) and
-forgotten beyond, or when the law sets its state to 0.
+A listed pair that is not in contact (u <= 0 and state 0) costs only the distance test and
+writes nothing: a pair without a contact state has zero rows of ``force`` and ``moment``
+(they start at zero at every rebuild, a contact that ends writes its zero force or clears them,
+and nothing else writes them), and skipping the ~10 000 such pairs' writes of a struck-off
+Ca0.29 specimen saves memory traffic every step. A new contact forms only at u > 0; an existing
+one is kept down to u = -reach (cohesive laws) and forgotten beyond, or when the law sets its
+state to 0.
 """
 
 import numpy as np
@@ -55,13 +59,13 @@ def pair_forces(particles, pairs, law, params, dt):
         r_tj = core_radius[j] + layer[j]
         touching = r_ti + r_tj
         live = history[p, 0] != 0.0
+        if not live and dist2 >= touching * touching:
+            continue  # apart, no contact to keep: its rows are zero already (docstring)
         dist = np.sqrt(dist2)
         u = touching - dist
-        if (dist2 >= touching * touching and not live) or (
-                u <= 0.0 and u <= -contact_reach(law, layer[i], layer[j], params)):
-            # apart, with no contact to keep (or one stretched beyond the law's reach)
-            if live:
-                history[p, :] = 0.0
+        if u <= 0.0 and u <= -contact_reach(law, layer[i], layer[j], params):
+            # a contact stretched beyond the law's reach: forgotten, its rows cleared
+            history[p, :] = 0.0
             force[p, 0] = force[p, 1] = force[p, 2] = 0.0
             moment[p, 0] = moment[p, 1] = moment[p, 2] = 0.0
             if couple:

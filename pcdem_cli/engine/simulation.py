@@ -23,8 +23,14 @@ from .walls import ORIGIN, near_walls, wall_arrays
 #: default health-check interval, steps
 CHECK_EVERY = 1000
 #: systems smaller than this run on one thread: waking the thread pool twice per step costs
-#: more than the work (and far more when the cores are shared with other processes)
-SERIAL_BELOW = 1000
+#: more than the work. Where the break-even lies depends on the work per particle, measured on
+#: 2 idle cores with the OpenMP layer: a struck-off G0.22 specimen (Burger law, yield, walls)
+#: steps 1.4x faster on two threads with its 200 particles (benchmarks/run_budget.py
+#: --threads 1 2), the settled Hooke pour 0.9x with its lowest 200 and 0.5x with 40
+#: (benchmarks/thread_scaling.py --keep N). 100 keeps toy systems serial and gives the
+#: specimens their threads. (Under TBB, once the default, the break-even was near 1000.) On
+#: cores shared with other processes the pool's spinning costs far more: ``--threads 1``.
+SERIAL_BELOW = 100
 
 
 class Simulation:
@@ -106,6 +112,7 @@ class Simulation:
         self.wall_near = near_walls(self.wall_kinds, self.walls, p.position, p.outer_radius,
                                     reach_skin)
         self.position_at_rebuild = p.position.copy()
+        self.wall_origin_at_rebuild = self.walls[:, ORIGIN:ORIGIN + 3].copy()
         self.rebuilds += 1
 
     def run(self, n_steps: int) -> None:
@@ -114,6 +121,8 @@ class Simulation:
         next_check = self.check_every - self.step_count % self.check_every
         while left > 0:
             interrupt.check()  # a signal received stops the run here, between two chunks
+            if self._walls_moved_half_skin():  # a wall moved by hand (a protocol's)
+                self._rebuild(np.arange(self.particles.n, dtype=np.int64))
             chunk = min(left, next_check)
             done, stale = self._run_chunk(chunk)
             left -= done
@@ -123,6 +132,10 @@ class Simulation:
             if next_check == 0:
                 self.check()
                 next_check = self.check_every
+
+    def _walls_moved_half_skin(self) -> bool:
+        moved = self.walls[:, ORIGIN:ORIGIN + 3] - self.wall_origin_at_rebuild
+        return bool(((moved**2).sum(axis=1) > (0.5 * self.skin) ** 2).any())
 
     def _run_chunk(self, n_steps: int) -> tuple[int, bool]:
         threads = numba.get_num_threads()
@@ -141,7 +154,8 @@ class Simulation:
                                p.mass_inertial, p.mass_gravity, p.moment_of_inertia, p.flags),
                 PairArrays(self.owner, self.partner, self.row_start, self.partner_start,
                            self.partner_pairs, self.history, self.force, self.moment, self.arm),
-                WallArrays(self.wall_kinds, self.walls, self.wall_near, self.wall_history,
+                WallArrays(self.wall_kinds, self.walls, self.wall_origin_at_rebuild,
+                           self.wall_near, self.wall_history,
                            self.wall_force, self.reaction))
 
     def _run_compiled(self, n_steps: int) -> tuple[int, bool]:
@@ -198,9 +212,7 @@ class Simulation:
         self.wall_history[:, k, :] = 0.0
         self.wall_force[:, k, :] = 0.0
         self.reaction[k] = 0.0
-        p = self.particles
-        self.wall_near = near_walls(self.wall_kinds, self.walls, p.position, p.outer_radius,
-                                    self._reach() + self.skin)
+        self._rebuild(np.arange(self.particles.n, dtype=np.int64))  # its near list from here
 
     def contact_pairs(self) -> tuple[np.ndarray, np.ndarray]:
         """(owner, partner) slots of the particle-particle contacts with a live state."""

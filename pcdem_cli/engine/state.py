@@ -28,9 +28,10 @@ ParticleArrays = namedtuple("ParticleArrays", ("x", "v", "w", "x_ref", "core_rad
 #: per-pair force, moment and lever arms the pair kernel writes
 PairArrays = namedtuple("PairArrays", ("owner", "partner", "row_start", "partner_start",
                                        "partner_pairs", "history", "force", "moment", "arm"))
-#: the walls: kinds, rows, which are near each particle, the wall-contact history, the forces
-#: on recorded walls and their summed reactions
-WallArrays = namedtuple("WallArrays", ("kinds", "rows", "near", "history", "force", "reaction"))
+#: the walls: kinds, rows, their origins at the last rebuild, which are near each particle, the
+#: wall-contact history, the forces on recorded walls and their summed reactions
+WallArrays = namedtuple("WallArrays", ("kinds", "rows", "origin_ref", "near", "history", "force",
+                                       "reaction"))
 
 
 @dataclass

@@ -94,19 +94,20 @@ def closest_point(kinds, walls, k, x, y, z):
 def near_walls(kinds, walls, x, outer_radius, margin):
     """near[i, k] = 1 if particle i may touch wall k before the next rebuild.
 
-    Fixed walls further than R_T + margin (reach + skin) cannot be reached while no particle
-    moves more than skin/2; moving walls are always near. The per-step pass skips the others,
-    so particles inside the mould do not pay for its geometry every step.
+    A wall further than R_T + margin (reach + skin) cannot be reached while neither the particle
+    nor the wall moves more than skin/2, and the engine rebuilds as soon as either has (a
+    moving wall too: ``stepper.run_steps``). The per-step pass skips the others, so particles
+    inside the mould do not pay for its geometry every step, nor every particle for the press
+    plate (a quarter of the per-particle pass of a Ca0.29 compaction when the plate was always
+    near).
     """
     near = np.zeros((x.shape[0], kinds.shape[0]), dtype=np.uint8)
     for i in prange(x.shape[0]):
         for k in range(kinds.shape[0]):
-            moving = (walls[k, VELOCITY] != 0.0 or walls[k, VELOCITY + 1] != 0.0
-                      or walls[k, VELOCITY + 2] != 0.0)
             qx, qy, qz = closest_point(kinds, walls, k, x[i, 0], x[i, 1], x[i, 2])
             d2 = (qx - x[i, 0]) ** 2 + (qy - x[i, 1]) ** 2 + (qz - x[i, 2]) ** 2
             reach = outer_radius[i] + margin
-            if moving or d2 < reach * reach:
+            if d2 < reach * reach:
                 near[i, k] = 1
     return near
 

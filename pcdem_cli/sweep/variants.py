@@ -12,7 +12,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from pydantic import ValidationError
-from scipy.stats import qmc
 
 from ..config.loader import allowed_keys, describe_error, load_config, merge, short_repr
 from ..config.mix import MixConfig
@@ -53,6 +52,9 @@ def expand_points(spec: SweepSpec) -> list[dict]:
 
 
 def _unit_points(spec: SweepSpec, d: int):
+    # imported here: scipy.stats takes ~1 s to import, which every `pcdem` command would pay
+    from scipy.stats import qmc
+
     if spec.mode == "lhs":
         return qmc.LatinHypercube(d=d, seed=spec.sample_seed).random(spec.samples)
     with warnings.catch_warnings():  # Sobol balance needs 2^m points; any count is allowed

@@ -14,7 +14,7 @@ from pcdem_cli.config import load_config
 from pcdem_cli.laws.geometry import paste_overlap_volume
 from pcdem_cli.mix.population import build_population
 from pcdem_cli.protocols.specimen.convergence import variants
-from pcdem_cli.protocols.specimen.numerics import choose_numerics
+from pcdem_cli.protocols.specimen.numerics import choose_numerics, inertia_factors
 from pcdem_cli.protocols.specimen.scene import step_field
 from tests.conftest import CONFIGS
 from tests.protocols.conftest import with_changes
@@ -172,11 +172,57 @@ def test_auto_compaction_step_comes_from_the_auto_core_stiffness():
         cfg.numerics.time_step.safety_factor * num.compaction.spring_limit_s, rel=1e-12)
 
 
+def test_paste_step_is_the_bound_without_the_core_spring():
+    """The quasi-static stages' second step: the stiffest paste spring (full paste overlap of
+    the largest particles, as for the settling) on the lightest scaled particle."""
+    cfg, pop, num = _numerics()
+    c = num.compaction
+    k_paste = _stiffness_of(num.settling.spring_limit_s, min(
+        k.particle_mass_kg for k in pop.classes))  # the settling step's stiffest spring
+    assert k_paste < num.core_stiffness_N_per_m  # the core is the stiffest, so ...
+    expected = _spring_step(cfg, pop, k_paste, c.mass_scaling)
+    assert c.dt_paste_s == pytest.approx(expected, rel=1e-9)  # ... the paste step is longer
+    assert c.dt_paste_s / c.dt_s == pytest.approx(
+        math.sqrt(num.core_stiffness_N_per_m / k_paste), rel=1e-9)
+
+
+def test_inertia_scaled_by_size_puts_every_size_at_the_same_inertial_number():
+    """Ca0.29's four sizes: each its own factor f·(d̄/d)², so γ̇·d·sqrt(ρ·f_d/P) is the bound for
+    every size; the step comes from the lightest scaled particle; ``by_size: false`` is one f."""
+    cfg, pop, num = _numerics("Ca029")
+    c = num.compaction
+    d_mean = _mean_outer_diameter(pop)
+    assert c.scaling_diameter_m == pytest.approx(d_mean, rel=1e-12)
+    diameters = np.array([2.0 * k.outer_radius_m for k in pop.classes])
+    factors = inertia_factors(c.mass_scaling, c.scaling_diameter_m, diameters)
+    rate_times_root = _unscaled_inertial_number(cfg, pop) / d_mean  # γ̇·sqrt(ρ/P)
+    np.testing.assert_allclose(rate_times_root * diameters * np.sqrt(factors),
+                               cfg.numerics.mass_scaling.max_inertial_number, rtol=1e-9)
+    masses = np.array([k.particle_mass_kg for k in pop.classes])
+    lightest = (masses * factors).min()
+    assert c.dt_s == pytest.approx(_spring_step(cfg, pop, num.core_stiffness_N_per_m,
+                                                lightest / masses.min()), rel=1e-9)
+    _, _, uniform = _numerics("Ca029", {"numerics": {"mass_scaling": {"by_size": False}}})
+    assert uniform.compaction.scaling_diameter_m is None
+    assert uniform.compaction.mass_scaling == c.mass_scaling
+    assert uniform.compaction.dt_s == pytest.approx(
+        _spring_step(cfg, pop, num.core_stiffness_N_per_m, c.mass_scaling), rel=1e-9)
+    assert c.dt_s / uniform.compaction.dt_s == pytest.approx(
+        d_mean / diameters.min(), rel=1e-9)  # the smallest size is the lightest scaled one
+
+
+def test_inertia_factors_never_lighten_a_particle():
+    np.testing.assert_array_equal(inertia_factors(4.0, 1.0, np.array([0.5, 1.0, 4.0])),
+                                  [16.0, 4.0, 1.0])
+    np.testing.assert_array_equal(inertia_factors(4.0, None, np.array([0.5, 4.0])), [4.0, 4.0])
+
+
 def test_fixed_time_step_is_used_in_every_stage():
     changes = {"numerics": {"time_step": {"policy": "fixed", "fixed_s": 2.5e-6}}}
     _, _, num = _numerics(changes=changes)
     _, _, auto = _numerics()
     assert num.settling.dt_s == num.compaction.dt_s == 2.5e-6
+    assert num.compaction.dt_paste_s is None  # one step throughout
     # the stable bounds are still reported, and are those of the automatic choice
     assert num.compaction.spring_limit_s == pytest.approx(auto.compaction.spring_limit_s)
 
@@ -210,6 +256,8 @@ def test_convergence_variants_halve_the_step_and_the_inertia_scaling():
     half_f = v["half inertia scaling"].compaction
     assert half_f.mass_scaling == 0.5 * c.mass_scaling
     assert half_f.dt_s == pytest.approx(c.dt_s / math.sqrt(2.0), rel=1e-12)
+    assert v["half time step"].compaction.dt_paste_s == 0.5 * c.dt_paste_s
+    assert half_f.dt_paste_s == pytest.approx(c.dt_paste_s / math.sqrt(2.0), rel=1e-12)
     for variant in v.values():  # only the compaction changes
         assert variant.settling == num.settling
         assert dataclasses.replace(variant, compaction=c) == num

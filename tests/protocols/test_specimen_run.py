@@ -109,7 +109,13 @@ def test_series_count_the_samples_of_each_stage(specimen_run, small_cfg):
     for stage in STAGE_NAMES:
         series = read_series(_h5(specimen_run), stage)
         n = series["time_s"].size
-        assert stages[stage]["steps"] % n == 0  # the same whole number of steps per sample
+        if "dt_s" in series:  # two steps (numerics: the paste step while no core may touch)
+            per = np.ceil(intervals[stage] / series["dt_s"] - 1e-9)
+            assert stages[stage]["steps"] == per.sum()  # whole steps covering each interval
+            paste = series["dt_s"] != specimen_run.summary["numerics"]["dt_s"]  # core step
+            assert stages[stage]["steps_at_paste_step"] == per[paste].sum()
+        else:
+            assert stages[stage]["steps"] % n == 0  # the same whole number of steps per sample
         assert series["stage_time_s"][-1] == pytest.approx(stages[stage]["time_s"], rel=1e-12)
         per_sample = series["stage_time_s"][0]
         assert intervals[stage] <= per_sample < 1.5 * intervals[stage]
@@ -237,6 +243,12 @@ def test_specimen_summary_has_the_documented_keys_and_values(specimen_run, small
     assert summary["max_stress_MPa"] == pytest.approx(series["stress_Pa"].max() * 1e-6,
                                                       rel=1e-12)
     assert summary["wall_time_s"] > 0.0
+    walls = [stages[s]["wall_s"] for s in STAGE_NAMES]
+    assert all(w > 0.0 for w in walls) and sum(walls) <= summary["wall_time_s"]
+    for s in STAGE_NAMES:  # particles at the stage's end: the excess goes at the strike-off
+        n = summary["n_particles_poured"] if s == "deposition" else summary["n_particles"]
+        assert stages[s]["particle_steps_per_s"] == pytest.approx(
+            stages[s]["steps"] * n / stages[s]["wall_s"], rel=1e-12)
 
 
 def test_summary_stress_at_strain_follows_the_test_method(specimen_run, small_cfg):

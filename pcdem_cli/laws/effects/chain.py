@@ -38,9 +38,8 @@ def _unused_slot(c, f, params, hist):
     return f
 
 
-_S0, _S1, _S2, _S3, _S4, _S5, _S6, _S7 = tuple(njit(**INLINE)(e.apply.py_func) for e in COMPILED) + (_unused_slot,) * (
-    MAX_EFFECTS - N_EFFECTS
-)
+_S0, _S1, _S2, _S3, _S4, _S5, _S6, _S7 = tuple(
+    njit(**INLINE)(e.apply.py_func) for e in COMPILED) + (_unused_slot,) * (MAX_EFFECTS - N_EFFECTS)
 
 
 @njit(cache=True, inline="always")

@@ -18,14 +18,16 @@ paste overlaps (tens of µm). A bed at rest then stands within a few δ per cont
 The spring is a penalty regularisation of a rigid-plastic element, so its stiffness is
 limited to what the time step resolves on the contact, as explicit codes limit a penalty
 contact's stiffness by nodal mass and step: k_y ≤ ``STEP_RESOLVED``·m_eff/Δt², the stiffness
-at which a pair of effective mass m_eff sits at the engine's default safety factor 0.2
-(ω·Δt = 0.4). Below the cap, which covers a bed at rest and the two-sphere test, Y and δ act
-as written; above it (heavily overlapped contacts in an impact or under the press) the yield
-force builds over Y·V_u/k_cap instead of δ. The effect therefore never asks for a smaller
-step (``step_limits`` gives no stiffness): at most it doubles a contact's stiffness at the
-step already chosen, which the engine's margin covers (docs/run.md, "Numerics"). A fixed
-spring Y·V_u/δ would have set the settling step (9× more steps for G0.22); a rate
-regularisation F = Y·V_u·tanh(u̇/v_reg) is a dashpot Y·V_u/v_reg at rest, worse still.
+at which a pair of effective mass m_eff sits at ω·Δt = 0.4 (the engine's default safety factor
+0.2 puts the stiffest spring there). Below the cap, which covers a bed at rest (G0.22 at the
+rest's paste step: a cap of 9e4 N/m against 4e3-2e4 N/m at overlaps of 20-50 µm) and the
+two-sphere test, Y and δ act as written; above it (heavily overlapped contacts in an impact
+or under the press) the yield force builds over Y·V_u/k_cap instead of δ. The effect
+therefore never asks for a smaller step (``step_limits`` gives no stiffness): at most it
+doubles a contact's stiffness at the step already chosen, which the engine's margin covers
+(docs/run.md, "Numerics"). A fixed spring Y·V_u/δ would have set the settling step (9× more
+steps for G0.22); a rate regularisation F = Y·V_u·tanh(u̇/v_reg) is a dashpot Y·V_u/v_reg at
+rest, worse still.
 """
 
 from numba import njit
@@ -58,7 +60,7 @@ def pack(p: Params) -> list[float]:
 
 
 #: the cap of the yield spring, k_y ≤ STEP_RESOLVED·m_eff/Δt²: (2 × 0.2)², the stiffness a
-#: pair of effective mass m_eff resolves at the default safety factor (engine.numerics)
+#: pair of effective mass m_eff resolves at ω·Δt = 0.4 (engine.numerics)
 STEP_RESOLVED = 0.16
 
 

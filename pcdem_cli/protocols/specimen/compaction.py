@@ -32,6 +32,7 @@ from . import observe
 from .numerics import mean_outer_diameter
 from .scene import COMPACTION_SKIN_FRACTION, PLATE, plate, set_inertia_scaling, skin
 from .stage import RunContext, StageClock, base_sample
+from .step import quasi_static_step
 
 NAME = "compaction"
 
@@ -75,7 +76,7 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     stage_numerics = ctx.numerics.compaction
     sim.damping = 0.0
     sim.dt = stage_numerics.dt_s
-    set_inertia_scaling(sim, stage_numerics.mass_scaling)
+    set_inertia_scaling(sim, stage_numerics.mass_scaling, stage_numerics.scaling_diameter_m)
     sim.set_skin(skin(sim.particles, COMPACTION_SKIN_FRACTION))
     height = cfg.geometry.mould.height_m
     area = math.pi * cfg.geometry.mould.radius_m**2
@@ -91,10 +92,15 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     preload_displacement = None
     stop_reason = None
     ctx.snapshot(name)
+    paste_steps = 0
     while stop_reason is None:
         if preload_displacement is None and not np.any(sim.wall_history[:, PLATE, 0]):
             follow_bed(sim)
+        sim.dt = quasi_static_step(sim, stage_numerics, comp.sampling_interval_s)
+        before = clock.steps
         ctx.tick(clock, comp.sampling_interval_s)
+        if sim.dt != stage_numerics.dt_s:
+            paste_steps += clock.steps - before
         z = float(sim.walls[PLATE, ORIGIN + 2])
         load = float(sim.reaction[PLATE, 2])
         work += 0.5 * (load + load_prev) * (z_prev - z)
@@ -121,6 +127,7 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
             "inertial_number": speed / height * d_mean * math.sqrt(
                 rho * stage_numerics.mass_scaling / max(stress, comp.preload_Pa)),
             "kinetic_to_work": sample["kinetic_energy_J"] / work if work > 0.0 else np.nan,
+            "dt_s": sim.dt,
         })
         ctx.record(name, sample)
         if preload_displacement is not None and sample["kinetic_to_work"] > BLOW_UP:
@@ -137,4 +144,5 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
         progress.done()
     ctx.snapshot(name)
     return {"stop_reason": stop_reason, "time_s": clock.time_s, "steps": clock.steps,
+            "steps_at_paste_step": paste_steps,
             "plate_start_z_m": z_start, "preload_displacement_m": preload_displacement}

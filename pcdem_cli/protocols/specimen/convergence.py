@@ -63,9 +63,8 @@ class MemoryRecord:
 
 def variants(numerics):
     c = numerics.compaction
-    half_dt = dataclasses.replace(c, dt_s=0.5 * c.dt_s)
-    half_f = dataclasses.replace(c, mass_scaling=0.5 * c.mass_scaling,
-                                 dt_s=c.dt_s / math.sqrt(2.0))
+    half_dt = c.with_step(0.5)
+    half_f = c.with_inertia(0.5)
     return {"default": numerics,
             "half time step": dataclasses.replace(numerics, compaction=half_dt),
             "half inertia scaling": dataclasses.replace(numerics, compaction=half_f)}

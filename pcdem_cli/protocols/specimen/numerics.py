@@ -23,9 +23,16 @@ f_s = k_compaction / max(k_settling, k_paste) (capped at the compaction's f), wh
 settling time step stable and the number of steps per oscillation period: the bed is at rest
 and nothing is imposed, so the quasi-static argument holds as in the compaction.
 
-Inertia scaling (compaction only). The compaction is quasi-static, so the inertial mass may be
-scaled by f (the weight keeps the true mass). "auto" takes the largest f that keeps the inertial
-number I = γ̇·d̄·sqrt(ρ·f/P) at the pre-load below ``max_inertial_number``, with γ̇ = v/H. The
+Inertia scaling (rest and compaction). The compaction is quasi-static, so the inertial mass may
+be scaled by f (the weight keeps the true mass). "auto" takes the largest f that keeps the
+inertial number I = γ̇·d̄·sqrt(ρ·f/P) at the pre-load below ``max_inertial_number``, with
+γ̇ = v/H. I is a particle's rearrangement time under the pressure, d·sqrt(ρ·f/P), over the
+shear time: with one f for every size a mix's largest particles sit above the bound by d/d̄
+and its smallest below it, and the smallest, which set the step, are the ones scaled least.
+``by_size`` (default) gives each size its own factor f_d = max(1, f·(d̄/d)²), the one at which
+its own inertial number is I (``inertia_factors``): the same for one size (the glass mixes),
+for Ca0.29 the largest class at the bound instead of 1.5 times over it, and the lightest
+particle 1.48 times heavier (the step 1.22 times longer). The
 deposition falls under gravity: scaling their inertia would slow the fall by
 sqrt(f) without saving a step (impact overlaps depend on the energy m·g·h only), so they keep
 the true masses.
@@ -35,11 +42,22 @@ paste overlap, plus the springs of the enabled contact effects), the smallest in
 the explicit dashpots of the law and the effects, times the safety factor; or the fixed step of
 the config. The law and each effect state what they add at a given paste overlap (their
 ``step_limits``; ``laws.effects.registry.step_limits`` sums the effects').
+
+Two steps in the quasi-static stages. The core spring k_n,inner is 10-25 times stiffer than the
+stiffest paste spring, but it acts only where two cores (or a core and a wall) touch. While no
+core can touch before the next sample (``step.quasi_static_step`` checks the paste travel left
+against how far anything can move in a sampling interval), the rest and the compaction run at
+``dt_paste_s``, the same bound without the core spring (4-5 times the step; a struck-off bed
+standing in its paste has no core contact); once a core may touch, at ``dt_s``. The bound is
+the same stability argument with the springs that can act; the yield spring's cap follows the
+step it is given (``laws.effects.paste_yield``).
 """
 
 import dataclasses
 import math
 from dataclasses import asdict, dataclass
+
+import numpy as np
 
 from ...config.mix import MixConfig
 from ...engine.numerics import stable_time_step
@@ -59,6 +77,23 @@ class StageNumerics:
     mass_scaling: float
     spring_limit_s: float
     viscous_limit_s: float
+    #: the step while no core can touch another or a wall before the next sample (the rest and
+    #: the compaction, ``step.quasi_static_step``): the same bound without the core spring;
+    #: None: one step throughout
+    dt_paste_s: float | None = None
+    #: d̄ of the size-dependent inertia scaling: a particle of outer diameter d takes
+    #: max(1, mass_scaling·(d̄/d)²) (``inertia_factors``); None: mass_scaling for every particle
+    scaling_diameter_m: float | None = None
+
+    def with_step(self, factor: float) -> "StageNumerics":
+        """Both steps times ``factor`` (the convergence check's half step)."""
+        paste = None if self.dt_paste_s is None else factor * self.dt_paste_s
+        return dataclasses.replace(self, dt_s=factor * self.dt_s, dt_paste_s=paste)
+
+    def with_inertia(self, factor: float) -> "StageNumerics":
+        """The inertia scaling times ``factor``, both steps times its square root."""
+        return dataclasses.replace(self.with_step(math.sqrt(factor)),
+                                   mass_scaling=factor * self.mass_scaling)
 
 
 @dataclass(frozen=True)
@@ -116,9 +151,31 @@ def choose_numerics(cfg: MixConfig, pop: Population,
     # reference, so the settling step stays stable (strike_off.stiffen)
     f_strike = min(max(1.0, k_core / max(k_settle, k_paste)), f)
     strike = dataclasses.replace(settling, mass_scaling=f_strike)
-    compaction = _stage(n.time_step, max(k_core, k_paste) + k_effects, m_min, f, eta)
+    by_size = n.mass_scaling.by_size and n.mass_scaling.policy != "none"
+    d_ref = d_mean if by_size else None
+    # the lightest scaled particle: the step's mass (f below is applied through m_scaled / m_min)
+    m_scaled = min(c.particle_mass_kg * float(inertia_factors(f, d_ref, 2.0 * c.outer_radius_m))
+                   for c in pop.classes)
+    f_step = m_scaled / m_min
+    compaction = _stage(n.time_step, max(k_core, k_paste) + k_effects, m_min, f_step, eta)
+    compaction = dataclasses.replace(compaction, mass_scaling=f, scaling_diameter_m=d_ref)
+    if n.time_step.policy == "auto":
+        paste_only = _stage(n.time_step, k_paste + k_effects, m_min, f_step, eta)
+        compaction = dataclasses.replace(compaction, dt_paste_s=max(paste_only.dt_s,
+                                                                    compaction.dt_s))
     return RunNumerics(k_core, k_settle, k_paper, k_core / k_paper, f_max, inertial, settling,
                        strike, compaction)
+
+
+def inertia_factors(factor: float, reference_diameter_m: float | None, outer_diameter_m):
+    """Inertia scaling of particles of outer diameter ``outer_diameter_m`` (array or float):
+    ``factor`` for all without a reference diameter; else max(1, factor·(d̄/d)²), the factor
+    that gives each size the inertial number a particle of d̄ has with ``factor``
+    (I_d = γ̇·d·sqrt(ρ·f_d/P), module docstring)."""
+    d = np.asarray(outer_diameter_m, dtype=np.float64)
+    if reference_diameter_m is None:
+        return np.full(d.shape, float(factor))
+    return np.maximum(1.0, factor * (reference_diameter_m / d) ** 2)
 
 
 def settling_core_stiffness(cfg: MixConfig, pop: Population, d_mean: float,

@@ -4,12 +4,13 @@ The lab moves the mould from the table to the press; the paper gives no wait tim
 duration is ``protocol.rest_s`` (default 60 s, an assumption; 0 skips the stage), sampled
 every press acquisition interval (the last sample at or just past ``rest_s``). Nothing is
 imposed and nothing moves but what creeps, so the stage runs with the compaction's numerics
-(its step and inertia scaling: the quasi-static argument of the compaction holds a fortiori)
-and no damping but the paste's own. What it measures is the fact a fresh pervious concrete
-must show: it stands. ``settlement_at_rest_m`` is how far the top of the bed drops over the
-rest: the mean height of the surface layer (the particles whose centre lies within one mean
-outer diameter of the highest centre at the start), followed particle by particle, so one
-particle rolling off the top does not count as the bed sinking.
+(its steps and inertia scaling: the quasi-static argument of the compaction holds a fortiori;
+the paste step while no core may touch, ``step``) and no damping but the paste's own. What it
+measures is the fact a fresh pervious concrete must show: it stands. ``settlement_at_rest_m``
+is how far the top of the bed drops over the rest: the mean height of the surface layer (the
+particles whose centre lies within one mean outer diameter of the highest centre at the
+start), followed particle by particle, so one particle rolling off the top does not count as
+the bed sinking.
 """
 
 import numpy as np
@@ -17,6 +18,7 @@ import numpy as np
 from ...engine.simulation import Simulation
 from .scene import set_inertia_scaling
 from .stage import RunContext, StageClock, base_sample
+from .step import quasi_static_step
 
 NAME = "rest"
 
@@ -41,17 +43,23 @@ def run(ctx: RunContext) -> dict:
     layer = surface_layer(sim)
     start = surface_height(sim, layer)
     clock = StageClock()
+    paste_steps = 0
     ctx.snapshot(NAME)
     if duration > 0.0:
         stage_numerics = ctx.numerics.compaction
         sim.damping = 0.0
         sim.dt = stage_numerics.dt_s
-        set_inertia_scaling(sim, stage_numerics.mass_scaling)
+        set_inertia_scaling(sim, stage_numerics.mass_scaling, stage_numerics.scaling_diameter_m)
         interval = cfg.protocol.compaction.sampling_interval_s
         progress = ctx.progress_for(NAME)
         while clock.time_s < duration - 1e-9:
+            sim.dt = quasi_static_step(sim, stage_numerics, interval)
+            before = clock.steps
             ctx.tick(clock, interval)
+            if sim.dt != stage_numerics.dt_s:
+                paste_steps += clock.steps - before
             sample = base_sample(sim, clock.time_s, ctx.time_s)
+            sample["dt_s"] = sim.dt
             sample["surface_height_m"] = surface_height(sim, layer)
             sample["settlement_m"] = start - sample["surface_height_m"]
             ctx.record(NAME, sample)
@@ -62,6 +70,7 @@ def run(ctx: RunContext) -> dict:
             progress.done()
     ctx.snapshot(NAME)
     end = surface_height(sim, layer)
-    return {"time_s": clock.time_s, "steps": clock.steps, "surface_layer": int(layer.size),
+    return {"time_s": clock.time_s, "steps": clock.steps, "steps_at_paste_step": paste_steps,
+            "surface_layer": int(layer.size),
             "surface_height_start_m": start, "surface_height_end_m": end,
             "settlement_at_rest_m": start - end}

@@ -74,13 +74,13 @@ def _run_specimen(cfg, seed, out_dir, config_path, progress, compare_laws) -> di
     results = {}
     with RunFile(h5_path, cfg, seed, numerics.as_dict()) as run_file:
         ctx = RunContext(sim, cfg, numerics, run_file, progress)
-        results[deposition.NAME] = deposition.run(ctx)
-        results[strike_off.NAME] = strike_off.run(ctx)
-        results[rest.NAME] = rest.run(ctx)
+        results[deposition.NAME] = timed(deposition.run, ctx)
+        results[strike_off.NAME] = timed(strike_off.run, ctx)
+        results[rest.NAME] = timed(rest.run, ctx)
         twins = {law: copy.deepcopy(sim) for law in compare_laws}
-        results[compaction.NAME] = compaction.run(ctx, pop)
+        results[compaction.NAME] = timed(compaction.run, ctx, pop)
         for law, twin in twins.items():
-            results[comparison_stage(law)] = compact_with_law(ctx, twin, law, pop)
+            results[comparison_stage(law)] = timed(compact_with_law, ctx, twin, law, pop)
         run_file.set_numerics({**numerics.as_dict(), "engine": sim.numerics()})
     for stage in [s.NAME for s in STAGES] + [comparison_stage(law) for law in compare_laws]:
         write_xdmf(h5_path, stage, out_dir / f"{stage}.xmf")
@@ -89,6 +89,17 @@ def _run_specimen(cfg, seed, out_dir, config_path, progress, compare_laws) -> di
                                results, series, sim, time.perf_counter() - started)
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
     return summary
+
+
+def timed(stage_run, *args) -> dict:
+    """A stage's result with the wall time it took (``wall_s``, recording included) and its
+    particle-steps per second of wall time (particles at the stage's end: the cost record)."""
+    started = time.perf_counter()
+    result = stage_run(*args)
+    result["wall_s"] = time.perf_counter() - started
+    n = args[0].sim.particles.n
+    result["particle_steps_per_s"] = n * result["steps"] / max(result["wall_s"], 1e-9)
+    return result
 
 
 def compact_with_law(ctx: RunContext, sim, law: str, pop) -> dict:

@@ -19,6 +19,7 @@ from ...engine.state import Particles, spheres
 from ...laws.contact_force import packed_params
 from ...mix.population import Population
 from ..placement import Placement
+from .numerics import inertia_factors
 
 # Wall slots.
 BOTTOM, MOULD, FUNNEL, PLATE = 0, 1, 2, 3
@@ -84,19 +85,22 @@ def law_params(cfg: MixConfig, core_stiffness: float) -> np.ndarray:
     return packed_params(contact)
 
 
-def set_inertia_scaling(sim, factor: float) -> None:
-    """Inertial mass and moment = factor × true ones (the weight keeps the true mass).
+def set_inertia_scaling(sim, factor: float, reference_diameter_m: float | None = None) -> None:
+    """Inertial mass and moment = factor × true ones (the weight keeps the true mass); with a
+    reference diameter d̄, each particle's own factor max(1, factor·(d̄/d)²) (``numerics.
+    inertia_factors``: every size at the same inertial number).
 
     Momentum is kept: the velocities scale by old / new inertia. Keeping the velocities instead
     would hand a particle still settling at a few mm/s 190-1100 times its momentum (G0.22,
     Ca0.29) while gravity decelerates it only at g / factor, so it would coast upwards out of a
     bed at rest (seen at the switch from the strike-off's scaling to the compaction's)."""
     p = sim.particles
-    ratio = p.mass_inertial / (p.mass_gravity * factor)
+    factors = inertia_factors(factor, reference_diameter_m, 2.0 * p.outer_radius)
+    ratio = p.mass_inertial / (p.mass_gravity * factors)
     p.velocity *= ratio[:, None]
     p.angular_velocity *= ratio[:, None]
-    p.mass_inertial[:] = p.mass_gravity * factor
-    p.moment_of_inertia[:] = 0.4 * p.mass_gravity * p.outer_radius**2 * factor
+    p.mass_inertial[:] = p.mass_gravity * factors
+    p.moment_of_inertia[:] = 0.4 * p.mass_gravity * p.outer_radius**2 * factors
 
 
 def build_simulation(cfg: MixConfig, scene: Scene, core_stiffness: float, dt: float):
