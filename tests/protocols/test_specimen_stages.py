@@ -287,15 +287,17 @@ def test_plate_descends_at_the_press_speed(staged):
     cfg, series = staged.cfg, staged.record.arrays(compaction.NAME)
     comp = cfg.protocol.compaction
     speed = comp.press_speed_mm_per_min * 1e-3 / 60.0
-    dt = staged.numerics.compaction.dt_s
+    dt = series["dt_s"]  # per sample: the core step or the paste step (numerics)
+    assert set(np.unique(dt)) <= {staged.numerics.compaction.dt_s,
+                                  staged.numerics.compaction.dt_paste_s}
     z = series["plate_z_m"]
     result = staged.results[compaction.NAME]
-    steps = math.ceil(comp.sampling_interval_s / dt - 1e-9)
+    steps = np.ceil(comp.sampling_interval_s / dt - 1e-9)
     # every sample is whole steps later: the plate moves speed·interval within one step's travel
     drop = -np.diff(np.r_[result["plate_start_z_m"], z])
     assert np.all(np.abs(drop - speed * comp.sampling_interval_s) <= speed * dt * (1 + 1e-9))
     np.testing.assert_allclose(drop, speed * steps * dt, rtol=1e-9)
-    assert result["steps"] == steps * z.size
+    assert result["steps"] == steps.sum()
     np.testing.assert_allclose(series["displacement_m"], cfg.geometry.mould.height_m - z,
                                rtol=0, atol=1e-15)
 
