@@ -19,9 +19,9 @@ The spring is a penalty regularisation of a rigid-plastic element, so its stiffn
 limited to what the time step resolves on the contact, as explicit codes limit a penalty
 contact's stiffness by nodal mass and step: k_y ≤ ``STEP_RESOLVED``·m_eff/Δt², the stiffness
 at which a pair of effective mass m_eff sits at ω·Δt = 0.4 (the engine's default safety factor
-0.2 puts the stiffest spring there). Below the cap, which covers a bed at rest (G0.22 at the
-rest's paste step: a cap of 9e4 N/m against 4e3-2e4 N/m at overlaps of 20-50 µm) and the
-two-sphere test, Y and δ act as written; above it (heavily overlapped contacts in an impact
+0.2 puts the stiffest spring there). Below the cap, which covers a bed at rest (G0.22: a cap of
+5e6 N/m against 4e3-2e4 N/m at overlaps of 20-50 µm) and the two-sphere test, Y and δ act as
+written; above it (heavily overlapped contacts in an impact
 or under the press) the yield force builds over Y·V_u/k_cap instead of δ. The effect
 therefore never asks for a smaller step (``step_limits`` gives no stiffness): at most it
 doubles a contact's stiffness at the step already chosen, which the engine's margin covers

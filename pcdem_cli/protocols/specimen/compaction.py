@@ -21,6 +21,7 @@ plate's work (``BLOW_UP``) can only come from the integration: the run stops wit
 ``EngineHealthError`` naming the config field to change.
 """
 
+import dataclasses
 import math
 
 import numpy as np
@@ -35,6 +36,13 @@ from .stage import RunContext, StageClock, base_sample
 from .step import quasi_static_step
 
 NAME = "compaction"
+#: whether the compaction may take the paste step while no core can touch (``step``). Off:
+#: measured over six G0.22 seeds, it ran 4 % of the compaction's steps (the plate seats within
+#: a second), and it made the approach depend on the step (plate load over the compaction's
+#: 10-14 s +9 % ± 4 % with half the step, against 0 % ± 0 % at one step): at the paste step
+#: the paste yield's spring cap, 0.16·m_eff/Δt², binds on the plate's contacts (docs/run.md,
+#: "Numerics").
+PASTE_STEP = False
 
 
 #: kinetic energy above this fraction of the plate's work means the integration creates energy
@@ -93,10 +101,12 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     stop_reason = None
     ctx.snapshot(name)
     paste_steps = 0
+    steps_numerics = stage_numerics if PASTE_STEP else dataclasses.replace(stage_numerics,
+                                                                           dt_paste_s=None)
     while stop_reason is None:
         if preload_displacement is None and not np.any(sim.wall_history[:, PLATE, 0]):
             follow_bed(sim)
-        sim.dt = quasi_static_step(sim, stage_numerics, comp.sampling_interval_s)
+        sim.dt = quasi_static_step(sim, steps_numerics, comp.sampling_interval_s)
         before = clock.steps
         ctx.tick(clock, comp.sampling_interval_s)
         if sim.dt != stage_numerics.dt_s:

@@ -43,14 +43,13 @@ the explicit dashpots of the law and the effects, times the safety factor; or th
 the config. The law and each effect state what they add at a given paste overlap (their
 ``step_limits``; ``laws.effects.registry.step_limits`` sums the effects').
 
-Two steps in the quasi-static stages. The core spring k_n,inner is 10-25 times stiffer than the
-stiffest paste spring, but it acts only where two cores (or a core and a wall) touch. While no
-core can touch before the next sample (``step.quasi_static_step`` checks the paste travel left
-against how far anything can move in a sampling interval), the rest and the compaction run at
-``dt_paste_s``, the same bound without the core spring (4-5 times the step; a struck-off bed
-standing in its paste has no core contact); once a core may touch, at ``dt_s``. The bound is
-the same stability argument with the springs that can act; the yield spring's cap follows the
-step it is given (``laws.effects.paste_yield``).
+A second step for the quasi-static stages. The core spring k_n,inner is 10-25 times stiffer
+than the stiffest paste spring, but it acts only where two cores (or a core and a wall) touch.
+``dt_paste_s`` is the same bound without the core spring (4-5 times the step), for intervals in
+which no core can touch (``step.quasi_static_step``). The rest and the compaction do not use it
+today (``rest.PASTE_STEP``, ``compaction.PASTE_STEP``): the compaction then depended on the
+step in the convergence check, most likely through the yield spring's cap, which follows the
+step it is given (``laws.effects.paste_yield``; docs/run.md, "Numerics").
 """
 
 import dataclasses

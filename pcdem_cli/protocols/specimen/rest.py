@@ -4,14 +4,16 @@ The lab moves the mould from the table to the press; the paper gives no wait tim
 duration is ``protocol.rest_s`` (default 60 s, an assumption; 0 skips the stage), sampled
 every press acquisition interval (the last sample at or just past ``rest_s``). Nothing is
 imposed and nothing moves but what creeps, so the stage runs with the compaction's numerics
-(its steps and inertia scaling: the quasi-static argument of the compaction holds a fortiori;
-the paste step while no core may touch, ``step``) and no damping but the paste's own. What it
+(its step and inertia scaling: the quasi-static argument of the compaction holds a fortiori)
+and no damping but the paste's own. What it
 measures is the fact a fresh pervious concrete must show: it stands. ``settlement_at_rest_m``
 is how far the top of the bed drops over the rest: the mean height of the surface layer (the
 particles whose centre lies within one mean outer diameter of the highest centre at the
 start), followed particle by particle, so one particle rolling off the top does not count as
 the bed sinking.
 """
+
+import dataclasses
 
 import numpy as np
 
@@ -21,6 +23,13 @@ from .stage import RunContext, StageClock, base_sample
 from .step import quasi_static_step
 
 NAME = "rest"
+#: whether the rest may take the paste step while no core can touch (``step``). Off: measured
+#: over six G0.22 seeds (benchmarks/convergence_seeds.py), with the rest at the paste step the
+#: compaction after it depended on the step (half the step: plate at the pre-load −2.2 ± 0.8 mm,
+#: stress at strain 0.10 −13 % ± 4 %), while the rest's own settlement did not change; the
+#: likely cause is the paste yield's spring cap, 0.16·m_eff/Δt², which binds at the paste step
+#: on the loaded contacts of the bed (docs/run.md, "Numerics")
+PASTE_STEP = False
 
 
 def surface_layer(sim: Simulation) -> np.ndarray:
@@ -52,8 +61,10 @@ def run(ctx: RunContext) -> dict:
         set_inertia_scaling(sim, stage_numerics.mass_scaling, stage_numerics.scaling_diameter_m)
         interval = cfg.protocol.compaction.sampling_interval_s
         progress = ctx.progress_for(NAME)
+        steps_numerics = stage_numerics if PASTE_STEP else dataclasses.replace(
+            stage_numerics, dt_paste_s=None)
         while clock.time_s < duration - 1e-9:
-            sim.dt = quasi_static_step(sim, stage_numerics, interval)
+            sim.dt = quasi_static_step(sim, steps_numerics, interval)
             before = clock.steps
             ctx.tick(clock, interval)
             if sim.dt != stage_numerics.dt_s:
