@@ -24,10 +24,10 @@ from .walls import ORIGIN, near_walls, wall_arrays
 CHECK_EVERY = 1000
 #: systems smaller than this run on one thread: waking the thread pool twice per step costs
 #: more than the work. Where the break-even lies depends on the work per particle, measured on
-#: 2 idle cores with the OpenMP layer: a struck-off G0.22 specimen (Burger law, yield, walls)
-#: steps 1.4x faster on two threads with its 200 particles (benchmarks/run_budget.py
-#: --threads 1 2), the settled Hooke pour 0.9x with its lowest 200 and 0.5x with 40
-#: (benchmarks/thread_scaling.py --keep N). 100 keeps toy systems serial and gives the
+#: 2 idle cores with the OpenMP layer: a G0.22 specimen (Burger law, yield, walls, 201
+#: particles) compacts 1.35x faster on two threads than on one (benchmarks/run_budget.py
+#: --threads 1 against the default), the settled Hooke pour 0.9x with its lowest 200 and 0.5x
+#: with 40 (benchmarks/thread_scaling.py --keep N). 100 keeps toy systems serial and gives the
 #: specimens their threads. (Under TBB, once the default, the break-even was near 1000.) On
 #: cores shared with other processes the pool's spinning costs far more: ``--threads 1``.
 SERIAL_BELOW = 100
