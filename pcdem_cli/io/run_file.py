@@ -14,7 +14,7 @@ least every ``FLUSH_EVERY_S`` of wall time, at every snapshot and when the file 
 run stopped by Ctrl-C or an error keeps every sample it took, and a killed one (SIGKILL, power
 loss) keeps a readable file with all but the last ``FLUSH_EVERY_S`` of samples; ``status`` says
 how it ended. Why buffered: h5py costs about 0.3 ms per dataset per write, and a specimen has
-~20 series, so writing each of ~1 300 samples on its own took 11 s of a 63 s G0.22 run; a
+~20 series, so writing each of ~1 300 samples on its own took 11 s of a 72 s profiled G0.22 run; a
 block of samples costs the same as one.
 """
 

@@ -62,7 +62,9 @@ def test_the_paste_step_applies_only_while_no_core_may_touch():
     assert step.quasi_static_step(moving, stage, 0.2) == 5e-4
     faster = _pair(-0.3e-3, 0.05, speeds=((1e-3, 0.0, 0.0), (0.0, 0.0, 0.0)))
     assert step.quasi_static_step(faster, stage, 0.2) == 1e-4  # 0.6 mm could close
-    one_step = dataclasses.replace(stage, dt_paste_s=None)
+    one_step = step.stepping(stage, paste_step=False)
+    assert one_step == dataclasses.replace(stage, dt_paste_s=None)
+    assert step.stepping(stage, paste_step=True) is stage
     assert step.quasi_static_step(far, one_step, 0.2) == 1e-4
 
 

@@ -14,9 +14,9 @@ effect on or off, or changing its values, only changes the packed float row (``r
 pack_effects``): no recompilation, and an off effect costs one load and one predictable branch.
 
 The chain and every effect's ``apply`` are inlined into the caller (``contact_force``, itself
-inlined into the engine's loops), as the laws are: called as functions they cost 53 ns per
-contact on the struck-off Ca0.29 pair list even with every effect off, 0.4 ms of a 1.27 ms
-pair kernel; inlined, the same results bit for bit (benchmarks/law_cost.py).
+inlined into the engine's loops), as the laws are: called as functions they cost 48 ns per
+contact on the struck-off Ca0.29 pair list even with every effect off, 0.37 ms of a 1.26 ms
+pair kernel; inlined, the same results bit for bit (docs/engine.md, "The specimen's step").
 """
 
 from numba import njit

@@ -21,7 +21,6 @@ plate's work (``BLOW_UP``) can only come from the integration: the run stops wit
 ``EngineHealthError`` naming the config field to change.
 """
 
-import dataclasses
 import math
 
 import numpy as np
@@ -33,7 +32,7 @@ from . import observe
 from .numerics import mean_outer_diameter
 from .scene import COMPACTION_SKIN_FRACTION, PLATE, plate, set_inertia_scaling, skin
 from .stage import RunContext, StageClock, base_sample
-from .step import quasi_static_step
+from .step import quasi_static_step, stepping
 
 NAME = "compaction"
 #: whether the compaction may take the paste step while no core can touch (``step``). Off:
@@ -101,8 +100,7 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     stop_reason = None
     ctx.snapshot(name)
     paste_steps = 0
-    steps_numerics = stage_numerics if PASTE_STEP else dataclasses.replace(stage_numerics,
-                                                                           dt_paste_s=None)
+    steps_numerics = stepping(stage_numerics, PASTE_STEP)
     while stop_reason is None:
         if preload_displacement is None and not np.any(sim.wall_history[:, PLATE, 0]):
             follow_bed(sim)

@@ -13,14 +13,12 @@ start), followed particle by particle, so one particle rolling off the top does 
 the bed sinking.
 """
 
-import dataclasses
-
 import numpy as np
 
 from ...engine.simulation import Simulation
 from .scene import set_inertia_scaling
 from .stage import RunContext, StageClock, base_sample
-from .step import quasi_static_step
+from .step import quasi_static_step, stepping
 
 NAME = "rest"
 #: whether the rest may take the paste step while no core can touch (``step``). Off: measured
@@ -61,8 +59,7 @@ def run(ctx: RunContext) -> dict:
         set_inertia_scaling(sim, stage_numerics.mass_scaling, stage_numerics.scaling_diameter_m)
         interval = cfg.protocol.compaction.sampling_interval_s
         progress = ctx.progress_for(NAME)
-        steps_numerics = stage_numerics if PASTE_STEP else dataclasses.replace(
-            stage_numerics, dt_paste_s=None)
+        steps_numerics = stepping(stage_numerics, PASTE_STEP)
         while clock.time_s < duration - 1e-9:
             sim.dt = quasi_static_step(sim, steps_numerics, interval)
             before = clock.steps

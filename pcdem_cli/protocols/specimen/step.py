@@ -8,6 +8,8 @@ the thinnest paste layer a bed at rest (speeds near zero). Checked before every 
 interval, so a stage goes back to the paste step when the cores part again.
 """
 
+import dataclasses
+
 import numpy as np
 
 from ...engine.core_gap import core_clearance
@@ -34,6 +36,12 @@ def core_may_touch(sim, interval_s: float) -> bool:
         return True
     floor = FLOOR_FRACTION * float(p.layer_thickness.min())
     return core_clearance(sim, horizon) <= floor
+
+
+def stepping(stage: StageNumerics, paste_step: bool) -> StageNumerics:
+    """The numerics a stage steps with: ``stage`` if it may take the paste step, else the same
+    with one step throughout (the stages' ``PASTE_STEP``)."""
+    return stage if paste_step else dataclasses.replace(stage, dt_paste_s=None)
 
 
 def quasi_static_step(sim, stage: StageNumerics, interval_s: float) -> float:
