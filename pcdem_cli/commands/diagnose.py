@@ -28,7 +28,8 @@ def shyshko(
     sphere_diameter_mm: float = typer.Option(10.0, "--sphere-diameter-mm", min=0.001),
 ) -> None:
     """Fit the Burger law, map where it misses, try every candidate effect on held-out
-    speeds and name the one that explains the gap (or none)."""
+    speeds, name the one that explains most of the gap, add it and try the others on what is
+    left, until none passes (or name none)."""
     from ..calibrate.two_sphere_setup import TwoSphereSetup
     from ..data import shyshko_reference_csv
     from ..diagnose.outputs import write_diagnosis
@@ -43,14 +44,21 @@ def shyshko(
                f"{', '.join(f'{s:g}' for s in held)} ({starts} starts)...", err=True)
     setup = TwoSphereSetup(core_radius_m=0.5e-3 * sphere_diameter_mm,
                            bridge_volume_m3=1e-9 * bridge_volume_uL)
-    d = diagnose_shyshko(measured, fit_speeds or None, starts, seed, setup)
+    d = diagnose_shyshko(measured, fit_speeds or None, starts, seed, setup,
+                         progress=lambda line: typer.echo(f"  {line}", err=True))
     written = write_diagnosis(d, out, label)
     for x in d.disagreements:
         typer.echo(f"  misses: {x['description']}")
-    for r in d.candidates:
-        typer.echo(f"  {r['effect']:<15} held-out gap {r['gap_heldout_before']:.4f} -> "
-                   f"{r['gap_heldout_after']:.4f}  ({r['decision']})")
-    typer.echo(f"named effect: {d.named_effect or 'none'}\nwrote {out}/" + ", ".join(written))
+    for k, rows in enumerate(d.rounds, 1):
+        for r in rows:
+            typer.echo(f"  round {k}: {r['effect']:<15} held-out gap "
+                       f"{r['gap_heldout_before']:.4f} -> {r['gap_heldout_after']:.4f}  "
+                       f"({r['decision']})")
+    names = " + ".join(s["effect"] for s in d.named_effects) or "none"
+    r2 = ", ".join(f"{s:g}: {d.r2['no effect'][s]:.3f} -> {d.r2['final'][s]:.3f}"
+                   for s in d.data.speeds())
+    typer.echo(f"named effects: {names} (held-out gap {d.gap_before:.4f} -> {d.gap_after:.4f}; "
+               f"R² {r2})\nwrote {out}/" + ", ".join(written))
 
 
 @diagnose_app.command("compaction")

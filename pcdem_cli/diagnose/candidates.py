@@ -60,13 +60,20 @@ class Candidate:
 
 #: how each effect is fitted at the contact level (forces of the two-sphere test: µN to mN)
 TWO_SPHERE = {
-    "paste_yield": Candidate("paste_yield", (FittedField("yield_base_N_per_m3", -1.0, 7.0),)),
+    # the yield's travel δ too: the separation starts from the preparation's compression, and
+    # how soon the yield force turns to tension shows in the first samples (0.1 µm to 0.3 mm)
+    "paste_yield": Candidate("paste_yield", (FittedField("yield_base_N_per_m3", -1.0, 7.0),
+                                             FittedField("yield_displacement_m", -7.0, -3.5))),
     "shear_thinning": Candidate("shear_thinning", (
         FittedField("coefficient_N_per_m3", -1.0, 7.0),
         FittedField("exponent", 0.1, 0.9, log=False))),
     "capillary": Candidate("capillary", (FittedField("surface_tension_N_per_m", -8.0, 0.0),)),
     "normal_dashpot": Candidate("normal_dashpot", (
         FittedField("coefficient_N_s_per_m", -6.0, 2.0),)),
+    # μ from a thousandth to a thousand Pa·s (Carbopol's plastic viscosity is 4.9), the cut-off
+    # from 1 µm to 0.5 mm (surface roughness of glass to crushed aggregate)
+    "lubrication": Candidate("lubrication", (FittedField("viscosity_Pa_s", -3.0, 3.0),
+                                             FittedField("min_gap_m", -6.0, -3.3))),
 }
 
 

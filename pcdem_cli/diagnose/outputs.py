@@ -1,4 +1,4 @@
-"""Files of a diagnosis: ``diagnosis.json``, the contact config with the named effect on,
+"""Files of a diagnosis: ``diagnosis.json``, the contact config with the named effects on,
 tables, the residual map, the candidate ranking, the curves before and after, ``report.md``."""
 
 import json
@@ -27,12 +27,14 @@ def write_diagnosis(d: Diagnosis, out: Path, data_label: str) -> list[str]:
                                         encoding="utf-8")
     (out / "diagnosed_contact.yaml").write_text(contact_yaml(d, data_label), encoding="utf-8")
     write_csv(out / "candidates.csv", _candidate_rows(d))
+    write_csv(out / "named_effects.csv", _step_rows(d))
     write_csv(out / "disagreement.csv", d.disagreement_rows)
     plot_residual_map(d, out / "residual_map.png")
     plot_candidates(d, out / "candidates.png")
     plot_curves(d, out / "curves.png")
     (out / "report.md").write_text(report(d, data_label), encoding="utf-8")
-    return ["diagnosis.json", "diagnosed_contact.yaml", "candidates.csv", "disagreement.csv",
+    return ["diagnosis.json", "diagnosed_contact.yaml", "candidates.csv", "named_effects.csv",
+            "disagreement.csv",
             "residual_map.png", "candidates.png", "curves.png", "report.md"]
 
 
@@ -45,14 +47,18 @@ def summary(d: Diagnosis, data_label: str) -> dict:
         "noise_of_peak": d.noise,
         "disagreements": d.disagreements,
         "candidates": [{k: r[k] for k in select.CANDIDATE_KEYS} for r in d.candidates],
+        "named_effects": d.named_effects,
         "named_effect": d.named_effect,
         "gap_before": d.gap_before,
         "gap_after": d.gap_after,
-        "r2": {name: {f"{s:g}": v for s, v in by_speed.items()}
-               for name, by_speed in d.r2.items()},
+        "r2_before": _by_speed(d.r2["no effect"]),
+        "r2_after": _by_speed(d.r2["final"]),
+        "r2": {name: _by_speed(by_speed) for name, by_speed in d.r2.items()},
+        "rounds": [[{k: r[k] for k in select.CANDIDATE_KEYS} for r in rows]
+                   for rows in d.rounds],
         "burger_no_effect": d.base.burger,
-        "burger_with_named_effect": None if d.named_effect is None
-        else d.fits[d.named_effect].burger,
+        "burger_with_named_effects": d.final.burger,
+        "effects_with_named_effects": d.final.effects,
         "rules": {"min_bic_drop": select.MIN_BIC_DROP,
                   "max_heldout_ratio": select.MAX_HELDOUT_RATIO,
                   "min_gap_over_noise": select.MIN_GAP_OVER_NOISE},
@@ -61,16 +67,21 @@ def summary(d: Diagnosis, data_label: str) -> dict:
     }
 
 
+def _by_speed(r2: dict[float, float]) -> dict[str, float]:
+    return {f"{s:g}": v for s, v in r2.items()}
+
+
 def contact_yaml(d: Diagnosis, data_label: str) -> str:
-    """The ``contact:`` block to extend from: the law refitted with the named effect on (or
-    the law alone when none is named)."""
-    fit = d.base if d.named_effect is None else d.fits[d.named_effect]
-    contact = {"scaling_K": 1.0, "burger": fit.burger}
-    if d.named_effect is not None:
-        contact["effects"] = {d.named_effect: fit.effect_fields}
+    """The ``contact:`` block to extend from: the law refitted with the named effects on (or
+    the law alone when none is named); also the file ``pcdem calibrate shyshko --effects``
+    reads."""
+    contact = {"scaling_K": 1.0, "burger": d.final.burger}
+    if d.named_effects:
+        contact["effects"] = d.final.effects
+    names = ", ".join(s["effect"] for s in d.named_effects) or "none"
     head = (f"# Contact law diagnosed by 'pcdem diagnose shyshko' on {data_label}\n"
-            f"# named effect: {d.named_effect or 'none'}; values absolute (K = 1, the paste of "
-            "the test)\n")
+            f"# named effects, in the order added: {names}; values absolute (K = 1, the paste "
+            "of the test)\n")
     return head + yaml.safe_dump({"contact": contact}, sort_keys=False)
 
 
@@ -80,6 +91,15 @@ def _candidate_rows(d: Diagnosis) -> list[dict]:
              "gap_heldout_before": r["gap_heldout_before"],
              "gap_heldout_after": r["gap_heldout_after"], "delta_bic": r["score"],
              "decision": r["decision"]} for r in d.candidates]
+
+
+def _step_rows(d: Diagnosis) -> list[dict]:
+    return [{"step": k + 1, "effect": r["effect"], "params": json.dumps(r["params"]),
+             "gap_fit_before": r["gap_fit_before"], "gap_fit_after": r["gap_fit_after"],
+             "gap_heldout_before": r["gap_heldout_before"],
+             "gap_heldout_after": r["gap_heldout_after"], "delta_bic": r["delta_bic"],
+             "misses_after": " | ".join(r["misses_after"]) or "nowhere beyond the noise"}
+            for k, r in enumerate(d.named_effects)]
 
 
 def plot_residual_map(d: Diagnosis, path: Path) -> None:
@@ -131,7 +151,8 @@ def plot_candidates(d, path: Path,
 def plot_curves(d: Diagnosis, path: Path) -> None:
     speeds = d.data.speeds()
     before = d.model(None)
-    after = d.model(d.named_effect) if d.named_effect else None
+    after = d.model("final") if d.named_effects else None
+    label = " + ".join(s["effect"] for s in d.named_effects)
     fig, axes = panel_grid(len(speeds), 4.2, 3.2)
     for ax, speed in zip(axes, speeds, strict=True):
         c = d.data.curves[speed]
@@ -141,7 +162,7 @@ def plot_curves(d: Diagnosis, path: Path) -> None:
                 label=f"Burger alone (R² {d.r2['no effect'][speed]:.3f})")
         if after is not None:
             ax.plot(s, after[speed] * MICRO, color="C2", lw=1.2,
-                    label=f"+ {d.named_effect} (R² {d.r2[d.named_effect][speed]:.3f})")
+                    label=f"+ {label} (R² {d.r2['final'][speed]:.3f})")
         role = "fit" if speed in d.fit_speeds else "held out"
         ax.set_title(f"{speed:g} mm/min ({role})", fontsize=9)
         ax.set_xlabel("separation (mm)")
@@ -178,24 +199,44 @@ def report(d: Diagnosis, data_label: str) -> str:
         lines += [f"- {x['description']}" for x in d.disagreements]
     else:
         lines.append("- nowhere beyond the noise")
-    lines += ["", "![residual map](residual_map.png)", "", "## Candidate effects", "",
+    lines += ["", "![residual map](residual_map.png)", "",
+              "## Candidate effects (first round: each added to the law alone)", "",
               candidate_table(d.candidates, 4, "ΔBIC (fit)"),
               "Gap: rms residual / peak force, averaged over the curves. A candidate is named "
               f"only if its BIC on the fit data drops by more than {select.MIN_BIC_DROP:g}, "
-              f"its held-out gap is at most {select.MAX_HELDOUT_RATIO:g} of the law alone's, "
-              f"and that gap exceeds {select.MIN_GAP_OVER_NOISE:g} × the noise.", "",
-              "![candidates](candidates.png)", "", "## Decision", ""]
-    if d.named_effect:
-        r2a, r2b = d.r2[d.named_effect], d.r2["no effect"]
-        lines.append(f"**{d.named_effect}** explains the gap: the held-out gap falls from "
-                     f"{d.gap_before:.4f} to {d.gap_after:.4f} (noise {d.noise:.4f}). R² by "
-                     "speed, law alone → with the effect: " + ", ".join(
-                         f"{s:g} mm/min {r2b[s]:.3f} → {r2a[s]:.3f}" for s in d.data.speeds())
-                     + ". `diagnosed_contact.yaml` holds the refitted law with the effect on.")
-    else:
-        lines.append("No single candidate explains the gap" if d.gap_before >
-                     select.MIN_GAP_OVER_NOISE * d.noise else
-                     "The law alone fits within the noise: no effect is needed")
-        lines[-1] += f" (held-out gap {d.gap_before:.4f}, noise {d.noise:.4f})."
+              f"its held-out gap is at most {select.MAX_HELDOUT_RATIO:g} of the current model's, "
+              f"and that gap exceeds {select.MIN_GAP_OVER_NOISE:g} × the noise; each named "
+              "effect is added to the model and the remaining candidates are tried again on "
+              "what is left.", "",
+              "![candidates](candidates.png)", "", "## Effects named, one by one", ""]
+    lines += sequence_lines(d)
     lines += ["", "![curves](curves.png)", ""]
     return "\n".join(lines)
+
+
+def sequence_lines(d: Diagnosis) -> list[str]:
+    """The forward selection in words: each named effect, what it closed, what is left."""
+    lines = []
+    for k, step in enumerate(d.named_effects, 1):
+        values = ", ".join(f"{n} = {v:.3g}" for n, v in step["params"].items())
+        left = "; ".join(step["misses_after"]) or "nowhere beyond the noise"
+        lines.append(f"{k}. **{step['effect']}** ({values}): held-out gap "
+                     f"{step['gap_heldout_before']:.4f} → {step['gap_heldout_after']:.4f}, fit "
+                     f"gap {step['gap_fit_before']:.4f} → {step['gap_fit_after']:.4f}, ΔBIC "
+                     f"{step['delta_bic']:.0f}. Still missed after it: {left}.")
+    last = d.rounds[-1] if d.rounds else []
+    why = ("nothing was left to try" if not last else
+           "no remaining candidate passes the held-out rule ("
+           + "; ".join(f"{r['effect']}: {r['decision']}" for r in last) + ")")
+    if not d.named_effects:
+        lines.append(("No candidate explains the gap" if d.gap_before >
+                      select.MIN_GAP_OVER_NOISE * d.noise else
+                      "The law alone fits within the noise: no effect is needed")
+                     + f" (held-out gap {d.gap_before:.4f}, noise {d.noise:.4f}); {why}.")
+        return lines
+    r2a, r2b = d.r2["final"], d.r2["no effect"]
+    lines += ["", f"Stopped: {why}. Held-out gap {d.gap_before:.4f} → {d.gap_after:.4f} "
+              f"(noise {d.noise:.4f}). R² by speed, law alone → with the named effects: "
+              + ", ".join(f"{s:g} mm/min {r2b[s]:.3f} → {r2a[s]:.3f}" for s in d.data.speeds())
+              + ". `diagnosed_contact.yaml` holds the refitted law with the effects on."]
+    return lines

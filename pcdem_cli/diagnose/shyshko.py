@@ -2,11 +2,15 @@
 
 1. Fit the law alone on the fit speeds (default: the fastest and the slowest, as the paper's
    range ends) and map where it misses on every speed (``disagreement``).
-2. For every candidate effect that applies to the two-sphere test, fit the law and the effect
-   together on the fit speeds, and score both on the held-out speeds (``select``).
-3. Name the winner, or none.
+2. Forward selection: for every candidate effect that applies to the two-sphere test, fit the
+   current model (the law and the effects named so far) with the candidate added, on the fit
+   speeds, and score it on the held-out speeds (``select``). Name the winner, add it to the
+   model, map the residual again, and try the remaining candidates on what is left; stop when
+   none passes.
+3. Report the sequence: each named effect with its values and the gaps before and after it.
 """
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,19 +32,36 @@ class Diagnosis:
     heldout_speeds: list[float]
     noise: float  # mean noise σ / peak over the curves
     base: JointFit
-    fits: dict[str, JointFit]  # candidate effect -> its fit
-    candidates: list[dict]
+    fits: dict[str, JointFit]  # first round: candidate effect -> the law with it
+    candidates: list[dict]  # first round's rows (the law alone + each candidate)
     disagreements: list[dict]
     disagreement_rows: list[dict]
-    named_effect: str | None
-    r2: dict[str, dict[float, float]]  # "no effect" / effect -> speed -> R²
-    gap_before: float  # held out, the law alone
-    gap_after: float  # held out, with the named effect (= gap_before when none)
-    models: dict  # None (the law alone) or effect -> speed -> force at every sample
+    named_effects: list[dict]  # the forward selection, in the order added (``_step_row``)
+    final: JointFit  # the law with every named effect
+    r2: dict[str, dict[float, float]]  # "no effect" / effect (first round) / "final"
+    models: dict  # None (the law alone), effect (first round) or "final" -> speed -> force
+    rounds: list[list[dict]]  # every round's candidate rows
     setup: TwoSphereSetup = TwoSphereSetup()
 
+    @property
+    def named_effect(self) -> str | None:
+        """The first named effect (what a single-effect diagnosis named)."""
+        return self.named_effects[0]["effect"] if self.named_effects else None
+
+    @property
+    def gap_before(self) -> float:
+        """Held-out gap of the law alone."""
+        return self.candidates[0]["gap_heldout_before"] if self.candidates else math.nan
+
+    @property
+    def gap_after(self) -> float:
+        """Held-out gap with every named effect (= gap_before when none)."""
+        return self.named_effects[-1]["gap_heldout_after"] if self.named_effects \
+            else self.gap_before
+
     def model(self, effect: str | None) -> dict[float, np.ndarray]:
-        """Force at every sample of every speed: the law alone (None) or with ``effect``."""
+        """Force at every sample of every speed: the law alone (None), with one effect
+        (first round) or with every named effect ("final")."""
         return self.models[effect]
 
 
@@ -60,43 +81,90 @@ def choose_speeds(data: TwoSphereData, fit_speeds: list[float] | None):
     return fit, held
 
 
+@dataclass
+class _Split:
+    data: TwoSphereData
+    fit_s: list[float]
+    held_s: list[float]
+    setup: TwoSphereSetup
+
+    def model(self, fit: JointFit) -> dict[float, np.ndarray]:
+        return {s: fit.force(self.data.curves[s], self.setup) for s in self.data.speeds()}
+
+    def gaps(self, model) -> tuple[float, float]:
+        """(fit, held-out) gap of a model."""
+        curves = self.data.curves
+        return (gap([curves[s] for s in self.fit_s], [model[s] for s in self.fit_s]),
+                gap([curves[s] for s in self.held_s], [model[s] for s in self.held_s]))
+
+
+def _round(split: _Split, current: JointFit, cands, noise: float):
+    """Every candidate added to ``current``: (rows with decisions, fits, models, named)."""
+    curves = [split.data.curves[s] for s in split.fit_s]
+    now_fit, now_held = split.gaps(split.model(current))
+    now_bic = bic(current.cost, current.n_samples, current.n_params)
+    rows, fits, models = [], {}, {}
+    for cand in cands:
+        fit = fits[cand.effect] = fit_with(cand, current, curves, split.setup)
+        model = models[cand.effect] = split.model(fit)
+        after_fit, after_held = split.gaps(model)
+        rows.append({"effect": cand.effect, "params": fit.effects[cand.effect],
+                     "gap_fit_before": now_fit, "gap_fit_after": after_fit,
+                     "gap_heldout_before": now_held, "gap_heldout_after": after_held,
+                     "bic": bic(fit.cost, fit.n_samples, fit.n_params)})
+    named = decide(rows, now_bic, now_held, noise)
+    for row in rows:
+        row["score"] = row["bic"] - now_bic  # ΔBIC on the fit data (negative: better)
+    rows.sort(key=lambda r: r["gap_heldout_after"])
+    return rows, fits, models, named
+
+
 def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
                      starts: int = 12, seed: int = 0,
-                     setup: TwoSphereSetup = TwoSphereSetup()) -> Diagnosis:
+                     setup: TwoSphereSetup = TwoSphereSetup(), progress=None) -> Diagnosis:
     fit_s, held_s = choose_speeds(data, fit_speeds)
-    fit_curves = [data.curves[s] for s in fit_s]
-    held_curves = [data.curves[s] for s in held_s]
+    split = _Split(data, fit_s, held_s, setup)
     noise = float(np.mean([dis.noise_sigma(c.force_N) / np.abs(c.force_N).max()
                            for c in data.curves.values()]))
-    base = fit_base(fit_curves, setup, starts, seed)
-    base_model = {s: base.force(data.curves[s], setup) for s in data.speeds()}
+    base = fit_base([data.curves[s] for s in fit_s], setup, starts, seed)
+    base_model = split.model(base)
     rows_map = dis.disagreement_map(data.curves, base_model)
-    base_gap_fit = gap(fit_curves, [base_model[s] for s in fit_s])
-    base_gap_held = gap(held_curves, [base_model[s] for s in held_s])
-    base_bic = bic(base.cost, base.n_samples, base.n_params)
-    fits, rows, r2 = {}, [], {"no effect": _r2(data, base_model)}
-    models = {None: base_model}
-    for cand in two_sphere_candidates():
-        fit = fit_with(cand, base, fit_curves, setup)
-        fits[cand.effect] = fit
-        model = models[cand.effect] = {s: fit.force(data.curves[s], setup)
-                                       for s in data.speeds()}
-        r2[cand.effect] = _r2(data, model)
-        rows.append({
-            "effect": cand.effect, "params": fit.effect_fields,
-            "gap_fit_before": base_gap_fit, "gap_fit_after": gap(fit_curves,
-                                                                  [model[s] for s in fit_s]),
-            "gap_heldout_before": base_gap_held,
-            "gap_heldout_after": gap(held_curves, [model[s] for s in held_s]),
-            "bic": bic(fit.cost, fit.n_samples, fit.n_params),
-        })  # fmt: skip
-    named = decide(rows, base_bic, base_gap_held, noise)
-    for row in rows:
-        row["score"] = row["bic"] - base_bic  # ΔBIC on the fit data (negative: better)
-    rows.sort(key=lambda r: r["gap_heldout_after"])
-    after = next((r["gap_heldout_after"] for r in rows if r["effect"] == named), base_gap_held)
-    return Diagnosis(data, fit_s, held_s, noise, base, fits, rows, dis.describe(rows_map),
-                     rows_map, named, r2, base_gap_held, after, models, setup)
+    models, r2 = {None: base_model}, {"no effect": _r2(data, base_model)}
+    current, left, steps, rounds = base, two_sphere_candidates(), [], []
+    first_fits: dict[str, JointFit] = {}
+    while left:
+        if progress:
+            progress(f"round {len(rounds) + 1}: {len(left)} candidates on "
+                     + (" + ".join(["law", *current.effects]) or "law"))
+        rows, fits, round_models, named = _round(split, current, left, noise)
+        rounds.append(rows)
+        if not steps:
+            first_fits = fits
+            for effect, model in round_models.items():
+                models[effect], r2[effect] = model, _r2(data, model)
+        if named is None:
+            break
+        current = fits[named]
+        models["final"] = round_models[named]
+        steps.append(_step_row(next(r for r in rows if r["effect"] == named), data,
+                               round_models[named]))
+        left = [c for c in left if c.effect != named]
+    models.setdefault("final", base_model)
+    r2["final"] = _r2(data, models["final"])
+    return Diagnosis(data, fit_s, held_s, noise, base, first_fits, rounds[0] if rounds else [],
+                     dis.describe(rows_map), rows_map, steps, current, r2, models, rounds,
+                     setup)
+
+
+def _step_row(row: dict, data: TwoSphereData, model) -> dict:
+    """One named effect of the sequence: its values, the gaps before and after it, ΔBIC, and
+    the residual map after it in words."""
+    misses = dis.describe(dis.disagreement_map(data.curves, model))
+    return {"effect": row["effect"], "params": row["params"],
+            **{k: row[k] for k in ("gap_fit_before", "gap_fit_after", "gap_heldout_before",
+                                   "gap_heldout_after")},
+            "delta_bic": row["score"],
+            "misses_after": [m["description"] for m in misses]}
 
 
 def _r2(data: TwoSphereData, model: dict[float, np.ndarray]) -> dict[float, float]:

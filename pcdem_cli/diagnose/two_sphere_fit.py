@@ -1,10 +1,11 @@
-"""The Burger law (seven parameters, as in calibrate.burger_fit) plus at most one effect,
+"""The Burger law (seven parameters, as in calibrate.burger_fit) plus any number of effects,
 fitted jointly on several two-sphere curves.
 
 Each curve's residual is scaled by its own largest |F|, so a slow speed (small forces) counts
-as much as a fast one. Without an effect: a multi-start from Table 2 and a Latin hypercube of
-starts. With an effect: from the no-effect optimum, with the effect's magnitude at a few
-starting levels, so the comparison with "no effect" is on equal footing.
+as much as a fast one. The law alone: a multi-start from Table 2 and a Latin hypercube of
+starts. With one more effect: from the previous optimum (the law and the effects already
+added), with the new effect's values at a few starting levels, so the comparison with the
+previous model is on equal footing.
 """
 
 from dataclasses import dataclass
@@ -18,6 +19,7 @@ from ..calibrate.two_sphere_setup import TwoSphereSetup
 from ..config.contact import ContactConfig
 from ..io.two_sphere_csv import TwoSphereCurve
 from ..laws import burger
+from ..laws.effects import registry as effect_registry
 from .candidates import Candidate
 
 TEMPLATE = burger.pack(ContactConfig(scaling_K=1.0))  # Table 2 is absolute: K = 1
@@ -26,8 +28,8 @@ N_BURGER = len(bf.NAMES)
 
 @dataclass(frozen=True)
 class JointFit:
-    candidate: Candidate | None
-    x: np.ndarray  # Burger coordinates, then the effect's
+    candidates: tuple[Candidate, ...]  # the effects with the law, in the order added
+    x: np.ndarray  # Burger coordinates, then each effect's
     cost: float  # ½ Σ scaled residuals² over the fitted curves
     n_samples: int
 
@@ -36,47 +38,69 @@ class JointFit:
         return bf.to_params(self.x[:N_BURGER])
 
     @property
-    def effect_fields(self) -> dict:
-        return {} if self.candidate is None else self.candidate.fields(self.x[N_BURGER:])
+    def effects(self) -> dict[str, dict]:
+        """{effect: its Params fields}, in the order added."""
+        return {c.effect: c.fields(x) for c, x in zip(self.candidates, _tails(self.candidates, self.x), strict=True)}
 
     @property
     def n_params(self) -> int:
         return self.x.size
 
     def effects_row(self):
-        return None if self.candidate is None else self.candidate.row(self.x[N_BURGER:])
+        return effects_row(self.candidates, self.x)
 
     def force(self, curve: TwoSphereCurve, setup: TwoSphereSetup) -> np.ndarray:
         return bf.model_force(self.burger, curve, setup, TEMPLATE, self.effects_row())
 
 
-def scaled_residuals(x, curves, setup, candidate):
-    effects = None if candidate is None else candidate.row(x[N_BURGER:])
+def _tails(candidates, x) -> list[np.ndarray]:
+    """Each candidate's coordinates of the joint vector ``x``."""
+    out, k = [], N_BURGER
+    for c in candidates:
+        out.append(x[k:k + len(c.fitted)])
+        k += len(c.fitted)
+    return out
+
+
+def effects_row(candidates, x):
+    """The packed effect row of ``candidates`` at the joint coordinates ``x`` (None: none)."""
+    if not candidates:
+        return None
+    return effect_registry.pack_effects({
+        c.effect: effect_registry.get_effect(c.effect).Params.model_validate(c.fields(t))
+        for c, t in zip(candidates, _tails(candidates, x), strict=True)})
+
+
+def scaled_residuals(x, curves, setup, candidates):
+    effects = effects_row(candidates, x)
     params = bf.to_params(x[:N_BURGER])
     return np.concatenate([
         (bf.model_force(params, c, setup, TEMPLATE, effects) - c.force_N)
         / float(np.abs(c.force_N).max()) for c in curves])  # fmt: skip
 
 
-def _solve(x0, lower, upper, curves, setup, candidate):
+def _solve(x0, lower, upper, curves, setup, candidates):
     return least_squares(scaled_residuals, x0, bounds=(lower, upper), x_scale=upper - lower,
-                         diff_step=1e-3, args=(curves, setup, candidate))
+                         diff_step=1e-3, args=(curves, setup, candidates))
 
 
 def fit_base(curves: list[TwoSphereCurve], setup: TwoSphereSetup, starts: int,
              seed: int = 0) -> JointFit:
-    best = min((_solve(x0, bf.LOWER, bf.UPPER, curves, setup, None)
+    best = min((_solve(x0, bf.LOWER, bf.UPPER, curves, setup, ())
                 for x0 in bf.start_points(TABLE2, starts, seed)), key=lambda r: r.cost)
-    return JointFit(None, best.x, float(best.cost), _samples(curves))
+    return JointFit((), best.x, float(best.cost), _samples(curves))
 
 
 def fit_with(candidate: Candidate, base: JointFit, curves: list[TwoSphereCurve],
              setup: TwoSphereSetup) -> JointFit:
-    lower = np.concatenate([bf.LOWER, candidate.lower])
-    upper = np.concatenate([bf.UPPER, candidate.upper])
-    best = min((_solve(np.concatenate([base.x, start]), lower, upper, curves, setup, candidate)
+    """``base`` (the law and the effects it has) with ``candidate`` added, refitted together
+    from ``base``'s optimum."""
+    cands = (*base.candidates, candidate)
+    lower = np.concatenate([bf.LOWER, *(c.lower for c in cands)])
+    upper = np.concatenate([bf.UPPER, *(c.upper for c in cands)])
+    best = min((_solve(np.concatenate([base.x, start]), lower, upper, curves, setup, cands)
                 for start in candidate.starts()), key=lambda r: r.cost)
-    return JointFit(candidate, best.x, float(best.cost), _samples(curves))
+    return JointFit(cands, best.x, float(best.cost), _samples(curves))
 
 
 def _samples(curves) -> int:

@@ -47,7 +47,8 @@ A **law** is one module of ``pcdem_cli/laws/`` plus its line in ``registry.LAWS`
 An **effect** (``pcdem_cli/laws/effects/``, see that package) declares ``NAME``, ``Params``,
 ``PARAMS``, ``pack``, ``SCALED_BY_K`` (the ``Params`` fields that ``contact.scaling_K``
 multiplies: a paste property is written for the two-sphere paste, K = 1, like Table 2),
-``HISTORY``, ``step_limits``, ``SIGNATURE``, ``APPLIES_TO`` and
+``HISTORY``, ``step_limits(p, volume_m3, radius_m)`` (as a law's, at a contact between cores of
+effective radius ``radius_m``: a film force depends on it), ``SIGNATURE``, ``APPLIES_TO`` and
 ``apply(c: Contact, f, params, hist) -> f`` with f = (fn, ftx, fty, ftz, mx, my, mz): the
 forces and the effects' torque M on i so far (a couple: −M acts on j), its term added.
 """

@@ -10,7 +10,10 @@ from pcdem_cli import cli
 from pcdem_cli.config.contact import ContactConfig
 from tests.conftest import pcdem_main
 
-KEYS = {"disagreements", "candidates", "named_effect", "gap_before", "gap_after"}
+KEYS = {"disagreements", "candidates", "named_effect", "named_effects", "gap_before",
+        "gap_after", "r2_before", "r2_after"}
+STEP_KEYS = {"effect", "params", "gap_fit_before", "gap_fit_after", "gap_heldout_before",
+             "gap_heldout_after", "delta_bic"}
 CANDIDATE_KEYS = {"effect", "params", "gap_fit_before", "gap_fit_after", "gap_heldout_before",
                   "gap_heldout_after", "score"}
 
@@ -30,15 +33,19 @@ def diagnosed(tmp_path_factory):
 def test_diagnose_writes_the_documented_outputs(diagnosed):
     result, out = diagnosed
     assert result.exit_code == 0, result.output
-    assert "named effect: capillary" in result.output
+    assert "named effects: capillary (" in result.output
     summary = json.loads((out / "diagnosis.json").read_text())
     assert KEYS <= set(summary) and summary["named_effect"] == "capillary"
     assert all(CANDIDATE_KEYS <= set(c) for c in summary["candidates"])
+    assert [s["effect"] for s in summary["named_effects"]] == ["capillary"]
+    assert STEP_KEYS <= set(summary["named_effects"][0])
+    assert set(summary["r2_before"]) == set(summary["r2_after"]) == {"200", "100", "50", "20",
+                                                                      "10"}
     assert all("description" in x for x in summary["disagreements"])
     for name in ("residual_map.png", "candidates.png", "curves.png", "report.md",
-                 "candidates.csv", "disagreement.csv"):
+                 "candidates.csv", "named_effects.csv", "disagreement.csv"):
         assert (out / name).stat().st_size > 500, name
-    assert "**capillary** explains the gap" in (out / "report.md").read_text()
+    assert "1. **capillary** (surface_tension_N_per_m = " in (out / "report.md").read_text()
 
 
 def test_the_diagnosed_contact_block_is_a_valid_config_with_the_effect_on(diagnosed):

@@ -1,6 +1,7 @@
 """The contact-level diagnosis on data in which an effect is hidden (pcdem's own law with the
-effect on, 1 % noise), on data with none (null control), and on the independent squeeze-flow
-reference (a Bingham bridge: the yield stress should be named)."""
+effect on, 1 % noise: exactly that one is named), two together (both named), none (null
+control: nothing named), and on the independent squeeze-flow reference (a Bingham bridge: the
+squeeze film and the yield stress should be named)."""
 
 import pytest
 
@@ -17,6 +18,7 @@ HIDDEN = {
     "shear_thinning": {"coefficient_N_per_m3": 2.0e3, "exponent": 0.3},
     "capillary": {"surface_tension_N_per_m": 1.0e-3},
     "normal_dashpot": {"coefficient_N_s_per_m": 0.02},
+    "lubrication": {"viscosity_Pa_s": 1.0, "min_gap_m": 1.0e-4},
 }
 
 
@@ -35,12 +37,24 @@ def test_every_effect_for_the_two_sphere_test_is_a_candidate_and_is_tested():
 def test_a_hidden_effect_is_named_and_the_heldout_gap_shrinks_by_half(reference, effect):
     data = make_model_data(ModelRecipe(effects={effect: HIDDEN[effect]}, seed=3), reference)
     d = diagnose_shyshko(data, starts=STARTS)
-    assert d.named_effect == effect, d.candidates
+    assert [s["effect"] for s in d.named_effects] == [effect], d.rounds  # that one, then stop
     assert d.gap_after <= 0.5 * d.gap_before
-    fitted = d.fits[effect].effect_fields
+    fitted = d.final.effects[effect]
     for name, value in HIDDEN[effect].items():
         assert fitted[name] == pytest.approx(value, rel=0.1), name
     assert d.disagreements  # the law alone misses somewhere, and says where
+    assert all(r["decision"].startswith("rejected") for r in d.rounds[-1])
+
+
+def test_two_effects_hidden_together_are_both_named(reference):
+    hidden = {e: HIDDEN[e] for e in ("lubrication", "capillary")}
+    d = diagnose_shyshko(make_model_data(ModelRecipe(effects=hidden, seed=5), reference),
+                         starts=STARTS)
+    assert sorted(s["effect"] for s in d.named_effects) == sorted(hidden), d.rounds
+    assert d.gap_after < 1.5 * d.noise
+    for effect, values in hidden.items():
+        for name, value in values.items():
+            assert d.final.effects[effect][name] == pytest.approx(value, rel=0.1), name
 
 
 @pytest.mark.parametrize("seed", [1, 2])
@@ -51,14 +65,10 @@ def test_null_control_names_nothing(reference, seed):
     assert all(r["decision"].startswith("rejected") for r in d.candidates)
 
 
-@pytest.mark.xfail(strict=False, reason=(
-    "known false today (the open issue on the complete diagnosis): on the shipped independent "
-    "reference the single-effect diagnosis names shear_thinning (fit gap 0.114 -> 0.111 "
-    "with numpy 2.4, scipy 1.17), not the yield stress; fails the same before and after the "
-    "law-table change"))
-def test_independent_bingham_data_name_the_yield_stress_and_slow_speeds_improve(reference):
+def test_independent_bingham_data_name_the_squeeze_film_and_the_yield_stress(reference):
     d = diagnose_shyshko(reference, starts=STARTS)
-    assert d.named_effect == "paste_yield", d.candidates
-    assert d.gap_after < d.gap_before
-    for speed in (50.0, 20.0, 10.0):
-        assert d.r2["paste_yield"][speed] > d.r2["no effect"][speed] + 0.05, speed
+    named = [s["effect"] for s in d.named_effects]
+    assert {"lubrication", "paste_yield"} <= set(named), d.rounds
+    assert d.gap_after <= 0.5 * d.gap_before
+    for speed in d.data.speeds():
+        assert d.r2["final"][speed] > d.r2["no effect"][speed] + 0.1, speed

@@ -1,18 +1,20 @@
 """The effects library, each against its closed form: yield (rate independent, opposite to
 the motion), shear thinning (force ∝ rate^n), capillary adhesion (4πR*γ, Derjaguin), the paste
-on the mould (walls only), rolling resistance (k_r·θ up to μ_r·R*·|F_n|), and what every
-effect declares about itself."""
+on the mould (walls only), rolling resistance (k_r·θ up to μ_r·R*·|F_n|), the squeeze film
+(Reynolds' pressure integrated over the film), and what every effect declares about itself."""
 
 import math
 
 import numpy as np
 import pytest
+from scipy.integrate import quad
 
 from pcdem_cli.config.contact import ContactConfig
 from pcdem_cli.laws.contract import contact
 from pcdem_cli.laws.effects import (
     capillary,
     chain,
+    lubrication,
     paste_yield,
     registry,
     rolling_resistance,
@@ -165,28 +167,31 @@ def test_wall_adhesion_acts_at_walls_only_against_the_sliding():
 
 
 def test_every_effect_states_what_it_adds_to_the_stable_step():
-    volume = 2e-9
+    volume, radius = 2e-9, 2.5e-3
     expected = {  # (stiffness N/m, dashpot N·s/m), from each module's formula
         "normal_dashpot": {"coefficient_N_s_per_m": 3.0},
         "paste_yield": {"yield_base_N_per_m3": 1e10},
         "shear_thinning": {"coefficient_N_per_m3": 1e9, "exponent": 0.5},
         "capillary": {"surface_tension_N_per_m": 0.07},
         "wall_adhesion": {"shear_base_N_per_m3": 3e9},
+        "lubrication": {"viscosity_Pa_s": 2.0, "min_gap_m": 4e-5},
         "rolling_resistance": {"coefficient": 0.1, "tangential_stiffness_N_per_m": 2e3},
     }
     values = {"normal_dashpot": (0.0, 3.0), "paste_yield": (0.0, 0.0),  # capped by the step
               "shear_thinning": (0.0, 0.5 * 1e9 * volume / 1e-3), "capillary": (0.0, 0.0),
               "wall_adhesion": (3e9 * volume / 1e-5, 0.0),
+              "lubrication": (0.0, 6.0 * math.pi * 2.0 * radius**2 / 4e-5),  # at the cut-off
               "rolling_resistance": (2.5 * 2e3, 0.0)}
     assert set(expected) == set(registry.effect_names())
     total = [0.0, 0.0]
     for name, fields in expected.items():
         params = registry.get_effect(name).Params.model_validate(fields)
-        got = registry.get_effect(name).step_limits(params, volume)
+        got = registry.get_effect(name).step_limits(params, volume, radius)
         assert got == pytest.approx(values[name], rel=1e-12), name
         total = [total[0] + got[0], total[1] + got[1]]
     enabled = {n: registry.get_effect(n).Params.model_validate(f) for n, f in expected.items()}
-    assert registry.step_limits(enabled, volume) == pytest.approx(tuple(total), rel=1e-12)
+    assert registry.step_limits(enabled, volume, radius) == pytest.approx(tuple(total),
+                                                                         rel=1e-12)
 
 
 # Rolling resistance: two equal spheres of outer radius R + T pressed with F_n, i rolling on j.
@@ -265,3 +270,53 @@ def test_the_chain_returns_the_rolling_torque():
     assert out == pytest.approx((F_N, 0.0, 0.0, 0.0, 0.0, -K_R * 0.5e-3, 0.0), rel=1e-12)
     assert registry.history_names()[-3:] == tuple(f"rolling_resistance.{s}" for s in
                                                   rolling_resistance.HISTORY)
+
+
+# Squeeze film: two equal cores of radius R (R* = R/2) with layers T, core gap h = 2T − u.
+def reynolds_force(h, h_edge, speed, mu, r_star):
+    """Reynolds' thin-film pressure, p(s) = 6μv ∫ₛᵃ σ/h(σ)³ dσ with h(σ) = h + σ²/2R*,
+    integrated over the film disc out to where the local gap reaches H (numerically)."""
+    edge = math.sqrt(2.0 * r_star * (h_edge - h))
+
+    def pressure(s):
+        return 6.0 * mu * speed * quad(lambda x: x / (h + x * x / (2 * r_star)) ** 3, s, edge,
+                                       epsabs=0.0, epsrel=1e-11)[0]
+
+    return quad(lambda s: 2.0 * math.pi * s * pressure(s), 0.0, edge, epsabs=0.0,
+                epsrel=1e-10, limit=200)[0]
+
+
+@pytest.mark.parametrize("gap", [1e-4, 5e-4, 1.5e-3])
+def test_squeeze_film_is_reynolds_pressure_over_the_paste_film(gap):
+    mu, speed = 3.0, 2e-3
+    got = added(lubrication, (mu, 1e-6), u=2 * T - gap, u_dot=speed)
+    assert got == pytest.approx(reynolds_force(gap, 2 * T, speed, mu, R / 2), rel=1e-7)
+
+
+def test_squeeze_film_tends_to_reynolds_6_pi_mu_r_star2_v_over_h_and_opposes_the_motion():
+    mu, speed, gap = 3.0, 2e-3, 1e-6
+    reynolds = 6.0 * math.pi * mu * (R / 2) ** 2 * speed / gap
+    assert added(lubrication, (mu, 1e-7), u=2 * T - gap, u_dot=speed) == pytest.approx(
+        reynolds * (1 - gap / (2 * T)) ** 2, rel=1e-12)
+    assert added(lubrication, (mu, 1e-7), u=2 * T - gap, u_dot=speed) / reynolds > 0.998
+    separating = added(lubrication, (mu, 1e-7), u=2 * T - gap, u_dot=-speed)
+    assert separating == pytest.approx(-reynolds * (1 - gap / (2 * T)) ** 2, rel=1e-12)
+
+
+def test_squeeze_film_is_cut_off_at_the_roughness_and_vanishes_as_the_layers_part():
+    mu, speed, h_min = 3.0, 2e-3, 5e-5
+    at_cut = added(lubrication, (mu, h_min), u=2 * T - h_min, u_dot=speed)
+    for gap in (2e-5, 0.0, -1e-5):  # inside the roughness, at core contact, cores overlapping
+        assert added(lubrication, (mu, h_min), u=2 * T - gap, u_dot=speed) == at_cut
+    assert added(lubrication, (mu, h_min), u=1e-9, u_dot=speed) == pytest.approx(0.0, abs=1e-9)
+    assert added(lubrication, (mu, h_min), u=-1e-4, u_dot=speed) == 0.0
+    # at a wall: R* is the particle's radius and the film is its own layer
+    c = contact(T - 2e-4, speed, 1e-4, R, T, 0.0, 0.0, True)  # the contract's wall: r_j = t_j = 0
+    wall = lubrication.apply(c, ZERO, np.array([mu, 1e-6]), np.zeros(0))[0]
+    assert wall == pytest.approx(reynolds_force(2e-4, T, speed, mu, R), rel=1e-7)
+
+
+def test_squeeze_film_viscosity_is_scaled_by_K_like_table_2():
+    p = lubrication.Params(viscosity_Pa_s=2.0)
+    assert registry.scaled(lubrication, p, 1e5).viscosity_Pa_s == pytest.approx(2e5)
+    assert registry.scaled(lubrication, p, 1e5).min_gap_m == p.min_gap_m

@@ -33,7 +33,7 @@ def pack(p: Params) -> list[float]:
     return [p.surface_tension_N_per_m]
 
 
-def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
     """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``
     (none: a constant pull)."""
     return 0.0, 0.0

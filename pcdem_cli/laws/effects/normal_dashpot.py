@@ -26,7 +26,7 @@ def pack(p: Params) -> list[float]:
     return [p.coefficient_N_s_per_m]
 
 
-def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
     """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``."""
     return 0.0, p.coefficient_N_s_per_m
 

@@ -64,7 +64,7 @@ def pack(p: Params) -> list[float]:
 STEP_RESOLVED = 0.16
 
 
-def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
     """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``:
     none, its spring is capped by the step it is given (module docstring)."""
     return 0.0, 0.0

@@ -19,6 +19,7 @@ import numpy as np
 from ..contract import check_effect, check_registry
 from . import (
     capillary,
+    lubrication,
     normal_dashpot,
     paste_yield,
     rolling_resistance,
@@ -29,7 +30,7 @@ from . import (
 #: the registry, in order of application. Rolling resistance comes last: its torque limit uses
 #: the normal force with every other effect in it.
 EFFECTS: tuple[ModuleType, ...] = (normal_dashpot, paste_yield, shear_thinning, capillary,
-                                   wall_adhesion, rolling_resistance)
+                                   wall_adhesion, lubrication, rolling_resistance)
 check_registry(EFFECTS, check_effect)
 HEADER = 2  # floats per effect in the header: parameter offset, history offset
 
@@ -82,14 +83,15 @@ def pack_effects(enabled: dict, scaling_K: float = 1.0) -> np.ndarray:
     return np.array(header + blocks, dtype=np.float64)
 
 
-def step_limits(enabled: dict, volume_m3: float,
+def step_limits(enabled: dict, volume_m3: float, radius_m: float,
                 scaling_K: float = 1.0) -> tuple[float, float]:
     """(stiffness N/m, explicit dashpot N·s/m) the effects of ``{name: validated Params}`` add
-    to a contact whose paste overlap is ``volume_m3``, for the engine's stable time step."""
+    to a contact whose paste overlap is ``volume_m3`` between cores of effective radius
+    ``radius_m`` (a wall's: the particle's), for the engine's stable time step."""
     stiffness = dashpot = 0.0
     for name, params in enabled.items():
         effect = get_effect(name)
-        k, c = effect.step_limits(scaled(effect, params, scaling_K), volume_m3)
+        k, c = effect.step_limits(scaled(effect, params, scaling_K), volume_m3, radius_m)
         stiffness += k
         dashpot += c
     return stiffness, dashpot

@@ -65,7 +65,7 @@ def pack(p: Params) -> list[float]:
     return [p.coefficient, p.tangential_stiffness_N_per_m, p.stiffness_factor]
 
 
-def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
     """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``.
 
     The rolling spring as the translational spring that rings at the same frequency on a

@@ -35,7 +35,7 @@ def pack(p: Params) -> list[float]:
     return [p.coefficient_N_per_m3, p.exponent]
 
 
-def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
     """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``.
 
     The force's slope dF/du̇ = n·B·V_u·|u̇|^(n-1)/v_ref^n, taken at the reference speed: for

@@ -44,7 +44,7 @@ def pack(p: Params) -> list[float]:
     return [p.shear_base_N_per_m3, p.adhesion_base_N_per_m3, p.yield_displacement_m]
 
 
-def step_limits(p: Params, volume_m3: float) -> tuple[float, float]:
+def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
     """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``."""
     return p.shear_base_N_per_m3 * volume_m3 / p.yield_displacement_m, 0.0
 

@@ -234,7 +234,8 @@ def _paste_extremes(cfg: MixConfig, pop: Population) -> tuple[float, float, floa
     r, t = c.core_radius_m, c.paste_thickness_m
     volume = max(paste_overlap_volume(2.0 * t, r, t, r, t, False),
                  paste_overlap_volume(t, r, t, 0.0, 0.0, True))
-    k_effects, c_effects = step_limits(cfg.contact.effects, volume, cfg.contact.scaling_K)
+    # R* of the cores at a wall (the particle's radius): the largest a contact of this class has
+    k_effects, c_effects = step_limits(cfg.contact.effects, volume, r, cfg.contact.scaling_K)
     law = registry.get_law(cfg.contact.law)
     k_law, c_law = law.step_limits(law.pack(cfg.contact), volume)
     return k_law, c_law + c_effects, k_effects

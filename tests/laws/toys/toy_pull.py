@@ -21,7 +21,7 @@ def pack(p):
     return [p.pull_N]
 
 
-def step_limits(p, volume_m3):
+def step_limits(p, volume_m3, radius_m):
     return 0.0, 0.0
 
 

@@ -1,0 +1,76 @@
+"""Squeeze-film lubrication of the paste between the aggregate surfaces (Reynolds).
+
+Two cores of effective radius R* = R_i R_j/(R_i + R_j) (a wall: R* = R_i) with a surface gap h
+on the axis: near the axis the local gap is h(s) = h + s²/(2R*). The paste between them is a
+Newtonian film (viscosity μ) squeezed at the approach speed v = u̇. Reynolds' thin-film
+equation gives the pressure p(s) = 6μv ∫ₛᴴ σ/h(σ)³ dσ over a film that ends where the local
+gap reaches H, and integrating 2πs·p over the film (h' = h(s) as the variable):
+
+    p(s) = 3μvR* (1/h(s)² − 1/H²),
+    F = 2πR* ∫ₕᴴ p dh' = 6πμR*² (v/h) (1 − h/H)².
+
+For H → ∞ this is the classical Reynolds force 6πμR*²v/h; the finite film is the closed form
+of Pitois, Moucheront & Chateau (2000) for a bridge whose wetted disc ends at H. Here the film
+is the paste: it ends where the paste layers of the two particles meet, H = t_i + t_j (the
+local core gap equals the two layers' thickness there), so the force vanishes continuously as
+the layers part (u → 0) and needs no rupture rule of its own. h = t_i + t_j − u is the core gap
+(the contract's u is the overlap of the outer layers).
+
+The force grows as 1/h as the cores close; real surfaces touch through their roughness, so h is
+cut off at h_min (F uses max(h, h_min), the usual DEM cut-off of lubrication forces; also when
+the cores overlap). It resists the motion: repulsive while approaching, tensile while
+separating, linear in the speed.
+
+It is an explicit dashpot of coefficient 6πμR*²/h·(1 − h/H)², at most 6πμR*²/h_min at the
+cut-off: ``step_limits`` gives that to the time step. μ is a paste property written for the
+two-sphere paste and scaled by K for the specimen's, like Table 2's coefficients (§6.2).
+"""
+
+import math
+
+from numba import njit
+from pydantic import Field
+
+from pcdem_cli.schema import Positive, StrictModel
+
+NAME = "lubrication"
+SCALED_BY_K = ("viscosity_Pa_s",)
+HISTORY: tuple[str, ...] = ()
+PARAMS = ("viscosity", "min_gap")
+SIGNATURE = {"rate": "linear", "phase": "approach and separation, opposite to the motion",
+             "range": "grows as 1/h as the cores close, down to the roughness cut-off",
+             "mix": "paste viscosity (w/c), aggregate roughness"}
+APPLIES_TO = ("two_sphere",)
+
+
+class Params(StrictModel):
+    viscosity_Pa_s: Positive = Field(description="μ: viscosity of the paste film (Pa·s), "
+                                     "written for the two-sphere paste; contact.scaling_K "
+                                     "multiplies it")
+    min_gap_m: Positive = Field(5.0e-5, description="h_min: roughness cut-off of the core gap "
+                                "(m); the force uses max(h, h_min)")
+
+
+def pack(p: Params) -> list[float]:
+    return [p.viscosity_Pa_s, p.min_gap_m]
+
+
+def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
+    """(stiffness N/m, explicit dashpot N·s/m) at a contact of cores with effective radius
+    ``radius_m``: the dashpot at the cut-off, 6πμR*²/h_min (the film factor is at most 1)."""
+    return 0.0, 6.0 * math.pi * p.viscosity_Pa_s * radius_m**2 / p.min_gap_m
+
+
+@njit(cache=True)
+def apply(c, f, params, hist):
+    fn, ftx, fty, ftz, mx, my, mz = f
+    if c.u <= 0.0:
+        return fn, ftx, fty, ftz, mx, my, mz
+    r_star = c.r_i if c.wall else c.r_i * c.r_j / (c.r_i + c.r_j)
+    h_edge = c.t_i + c.t_j
+    g = max(h_edge - c.u, params[1])
+    if g >= h_edge:
+        return fn, ftx, fty, ftz, mx, my, mz
+    film = 1.0 - g / h_edge
+    fn += 6.0 * math.pi * params[0] * r_star * r_star * c.u_dot / g * film * film
+    return fn, ftx, fty, ftz, mx, my, mz
