@@ -40,7 +40,8 @@ class JointFit:
     @property
     def effects(self) -> dict[str, dict]:
         """{effect: its Params fields}, in the order added."""
-        return {c.effect: c.fields(x) for c, x in zip(self.candidates, _tails(self.candidates, self.x), strict=True)}
+        tails = _tails(self.candidates, self.x)
+        return {c.effect: c.fields(x) for c, x in zip(self.candidates, tails, strict=True)}
 
     @property
     def n_params(self) -> int:
