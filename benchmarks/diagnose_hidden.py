@@ -1,5 +1,6 @@
-"""The contact-level diagnosis on data with a hidden effect, with none, and on the independent
-reference: which effect it names, the held-out gap before and after, and the time it takes.
+"""The contact-level diagnosis on data with a hidden effect, two together, none, and on the
+independent reference: which effects it names (in order), the held-out gap before and after,
+the fitted values, R² per speed, and the time it takes.
 
 Usage (from the repository root): PYTHONPATH=. python benchmarks/diagnose_hidden.py [--starts 12]
        [--seed 3]
@@ -25,19 +26,24 @@ def main() -> None:
     args = parser.parse_args()
     reference = make_reference(ReferenceRecipe())
     cases = {f"{name} hidden": {name: fields} for name, fields in HIDDEN.items()}
+    cases["lubrication + capillary hidden"] = {e: HIDDEN[e] for e in ("lubrication",
+                                                                       "capillary")}
     cases["nothing hidden (null)"] = {}
-    print("| data | named | held-out gap before → after | noise | fitted | time (s) |")
-    print("|---|---|---|---|---|---|")
+    print("| data | named, in order | held-out gap before → after | noise | fitted | "
+          "lowest R² before → after | time (s) |")
+    print("|---|---|---|---|---|---|---|")
     for label, effects in [*cases.items(), ("squeeze-flow reference", None)]:
         data = reference if effects is None else make_model_data(
             ModelRecipe(effects=effects, seed=args.seed), reference)
         started = time.perf_counter()
         d = diagnose_shyshko(data, starts=args.starts)
         wall = time.perf_counter() - started
-        fitted = ("" if d.named_effect is None else ", ".join(
-            f"{k} = {v:.3g}" for k, v in d.fits[d.named_effect].effect_fields.items()))
-        print(f"| {label} | {d.named_effect or 'none'} | {d.gap_before:.4f} → {d.gap_after:.4f}"
-              f" | {d.noise:.4f} | {fitted} | {wall:.0f} |")
+        fitted = "; ".join(", ".join(f"{k} = {v:.3g}" for k, v in fields.items())
+                           for fields in d.final.effects.values())
+        names = " → ".join(s["effect"] for s in d.named_effects) or "none"
+        r2 = f"{min(d.r2['no effect'].values()):.3f} → {min(d.r2['final'].values()):.3f}"
+        print(f"| {label} | {names} | {d.gap_before:.4f} → {d.gap_after:.4f} | {d.noise:.4f} "
+              f"| {fitted} | {r2} | {wall:.0f} |", flush=True)
 
 
 if __name__ == "__main__":

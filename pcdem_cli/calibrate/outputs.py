@@ -52,8 +52,17 @@ def _summary(cal: Calibration, data_label: str) -> dict:
         "starts": fit.starts,
         "starts_at_best": fit.starts_at_best,
         "mapping": cal.setup.describe(),
+        **_with_effects(cal),
         "versions": versions(),
     }
+
+
+def _with_effects(cal: Calibration) -> dict:
+    w = cal.with_effects
+    if w is None:
+        return {}
+    return {"effects_file": w.source, "effects": w.effects, "burger_with_effects": w.burger,
+            "r2_with_effects": {f"{s:g}": v for s, v in w.r2.items()}}
 
 
 def _calibrated_yaml(cal: Calibration, data_label: str) -> str:
@@ -91,6 +100,7 @@ def _r2_rows(cal: Calibration) -> list[dict]:
             "role": "fit" if s == cal.fit_speed else "validation",
             "r2_fitted": cal.r2[s],
             "r2_table2_params": cal.r2_table2[s],
+            **({} if cal.with_effects is None else {"r2_with_effects": cal.with_effects.r2[s]}),
             "r2_paper": PAPER_R2.get(s, ""),
         }
         for s in cal.data.speeds()
@@ -106,6 +116,10 @@ def _plot_curves(cal: Calibration, path: Path) -> None:
         ax.plot(s, MILLI * c.force_N, ".", ms=2.5, color="0.45", label="measured")
         ax.plot(s, MILLI * cal.model[speed], "-", color="C0", lw=1.4, label="fitted law")
         ax.plot(s, MILLI * cal.model_table2[speed], "--", color="C3", lw=1.0, label="Table 2")
+        if cal.with_effects is not None:
+            ax.plot(s, MILLI * cal.with_effects.model[speed], "-", color="C2", lw=1.2,
+                    label=f"law + {' + '.join(cal.with_effects.effects)} "
+                    f"(R² {cal.with_effects.r2[speed]:.3f})")
         role = "fit" if speed == cal.fit_speed else "prediction"
         ax.set_title(f"{speed:g} mm/min ({role}), R² = {cal.r2[speed]:.3f}", fontsize=9)
         ax.set_xlabel("separation (mm)")
@@ -126,6 +140,9 @@ def _plot_r2(cal: Calibration, path: Path) -> None:
     ax.bar(list(x), [cal.r2_table2[s] for s in speeds], width, label="Table 2 params")
     ax.bar([i + width for i in x], [PAPER_R2.get(s, math.nan) for s in speeds], width,
            label="paper (its data)")  # fmt: skip
+    if cal.with_effects is not None:
+        ax.plot(list(x), [cal.with_effects.r2[s] for s in speeds], "o", color="C2",
+                label="law + named effects")
     ax.set_xticks(list(x), [f"{s:g}" for s in speeds])
     ax.set_xlabel("speed (mm/min)")
     ax.set_ylabel("R² at equal displacements")
@@ -152,7 +169,8 @@ def _report(cal: Calibration, data_label: str, params, r2, gaps) -> str:
         "",
         "## R² per speed",
         "",
-        markdown(r2, {"r2_fitted": ".4f", "r2_table2_params": ".4f"}),
+        markdown(r2, {"r2_fitted": ".4f", "r2_table2_params": ".4f", "r2_with_effects": ".4f"}),
+        *_effects_lines(cal),
         "## Parameters",
         "",
         markdown(params, {"fitted": ".4g", "table2": ".4g", "fitted_over_table2": ".3g"}),
@@ -184,3 +202,15 @@ def _report(cal: Calibration, data_label: str, params, r2, gaps) -> str:
         "",
     ]
     return "\n".join(lines)
+
+
+def _effects_lines(cal: Calibration) -> list[str]:
+    w = cal.with_effects
+    if w is None:
+        return []
+    values = "; ".join(f"{e}: " + ", ".join(f"{k} = {v:.4g}" for k, v in f.items())
+                       for e, f in w.effects.items())
+    r2 = ", ".join(f"{s:g}: {v:.3f}" for s, v in w.r2.items())
+    return ["", f"**With the named effects** ({w.source}), fitted with the law on "
+            f"{cal.fit_speed:g} mm/min: {values}. R² {r2} (column r2_with_effects; lowest "
+            f"{min(w.r2.values()):.3f}).", ""]

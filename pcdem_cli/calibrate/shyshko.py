@@ -22,6 +22,16 @@ TABLE2 = burger.Params().model_dump()  # the schema's defaults are Table 2
 
 
 @dataclass(frozen=True)
+class EffectsFit:
+    """The law fitted together with named effects (``pcdem calibrate shyshko --effects``)."""
+    effects: dict[str, dict]  # effect -> its fitted Params fields
+    burger: dict[str, float]
+    model: dict[float, np.ndarray]  # force at every measured sample
+    r2: dict[float, float]
+    source: str  # the effects file
+
+
+@dataclass(frozen=True)
 class Calibration:
     data: TwoSphereData
     setup: TwoSphereSetup
@@ -31,6 +41,7 @@ class Calibration:
     model_table2: dict[float, np.ndarray]
     r2: dict[float, float]
     r2_table2: dict[float, float]
+    with_effects: EffectsFit | None = None
 
 
 def calibrate_shyshko(

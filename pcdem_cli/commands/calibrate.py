@@ -24,8 +24,12 @@ def shyshko(
     sphere_diameter_mm: float = typer.Option(10.0, "--sphere-diameter-mm", min=0.001),
     starts: int = typer.Option(16, "--starts", min=1, help="multi-start count"),
     seed: int = typer.Option(0, "--seed", help="seed of the start points"),
+    effects: Path | None = typer.Option(
+        None, "--effects", help="effects to fit together with the law (the "
+        "diagnosed_contact.yaml of 'pcdem diagnose shyshko'); reported beside the law alone"),
 ) -> None:
-    """Fit the Burger law at one speed, predict the others, write the report to --out."""
+    """Fit the Burger law at one speed, predict the others, write the report to --out; with
+    --effects, also the law and the named effects fitted together."""
     from ..calibrate.outputs import write_calibration
     from ..calibrate.shyshko import calibrate_shyshko
     from ..calibrate.two_sphere_setup import TwoSphereSetup
@@ -33,6 +37,11 @@ def shyshko(
     from ..io.two_sphere_csv import read_two_sphere
 
     check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
+    named = None
+    if effects is not None:  # a bad file fails before any fitting
+        from ..diagnose.effects_file import read_effects
+
+        named, burger_start = read_effects(effects)
     label = "reference" if data is None else str(data)
     measured = read_two_sphere(shyshko_reference_csv() if data is None else data)
     setup = TwoSphereSetup(
@@ -41,8 +50,15 @@ def shyshko(
     typer.echo(f"fitting {len(measured.curves)} speeds' data at {fit_speed:g} mm/min "
                f"({starts} starts)...")  # fmt: skip
     cal = calibrate_shyshko(measured, fit_speed, setup, starts, seed)
+    if named is not None:
+        from ..diagnose.effects_calibration import calibrate_with_effects
+
+        typer.echo(f"fitting the law with {' + '.join(named)} at {fit_speed:g} mm/min...")
+        cal = calibrate_with_effects(cal, named, burger_start, str(effects))
     write_calibration(cal, out, label)
     for speed in measured.speeds():
         role = "fit" if speed == fit_speed else "predicted"
-        typer.echo(f"  {speed:>6g} mm/min  R2 {cal.r2[speed]:.4f}  ({role})")
+        extra = "" if cal.with_effects is None else \
+            f"  with effects {cal.with_effects.r2[speed]:.4f}"
+        typer.echo(f"  {speed:>6g} mm/min  R2 {cal.r2[speed]:.4f}{extra}  ({role})")
     typer.echo(f"wrote {out}/calibration.json, calibrated.yaml, report.md, curves.png, r2.png")

@@ -1,5 +1,6 @@
 """`pcdem diagnose shyshko|compaction`: where the model misses, which effect explains it."""
 
+import os
 from pathlib import Path
 
 import typer
@@ -86,9 +87,10 @@ def compaction(
     name the one that explains the gap (or none)."""
     from ..config import load_config
     from ..diagnose.candidates import SPECIMEN, specimen_candidates
-    from ..diagnose.compaction import diagnose_compaction, split_measured
+    from ..diagnose.compaction import diagnose_compaction, expected_specimens, split_measured
     from ..diagnose.compaction_outputs import write_compaction_diagnosis
     from ..errors import UserError
+    from ..sweep.cost import estimate
     from .report import read_measured_or_fail
 
     check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
@@ -100,13 +102,23 @@ def compaction(
     meas = read_measured_or_fail(measured)
     split_measured(meas)  # too few specimens fails before any simulation
     say = None if quiet else (lambda line: typer.echo(line, err=True))
+    n_cands = len([c for c in specimen_candidates(effects or None)
+                   if c.effect not in cfg.contact.effects])
+    n = expected_specimens(seeds, n_cands, trials)
+    seconds = estimate(cfg).wall_s * n / max(1, workers or os.cpu_count() or 1)
+    typer.echo(f"[diagnose] cost: ~{n} specimens for the first round (fewer for each later "
+               f"round), about {seconds / 60:.0f} min at one thread per process "
+               "(an estimate good to a factor of two)", err=True)
     d = diagnose_compaction(cfg, meas, seeds, effects or None, trials, measurement_error,
                             workers, say)
     written = write_compaction_diagnosis(d, out, str(config), str(measured))
     for x in d.disagreements:
         typer.echo(f"  misses: {x['description']}")
-    for r in d.candidates:
-        typer.echo(f"  {r['effect']:<19} held-out gap {r['gap_heldout_before']:.3f} -> "
-                   f"{r['gap_heldout_after']:.3f}  ({r['decision']})")
-    typer.echo(f"named effect: {d.named_effect or 'none'} ({d.simulated_specimens} specimens)"
-               f"\nwrote {out}/" + ", ".join(written))
+    for k, rows in enumerate(d.rounds, 1):
+        for r in rows:
+            typer.echo(f"  round {k}: {r['effect']:<19} held-out gap "
+                       f"{r['gap_heldout_before']:.3f} -> {r['gap_heldout_after']:.3f}  "
+                       f"({r['decision']})")
+    names = " + ".join(s["effect"] for s in d.named_effects) or "none"
+    typer.echo(f"named effects: {names} (held-out gap {d.gap_before:.3f} -> {d.gap_after:.3f};"
+               f" {d.simulated_specimens} specimens)\nwrote {out}/" + ", ".join(written))

@@ -5,6 +5,7 @@ only says how to fit it (the physics is in the effect's module). Magnitudes are 
 log10 over wide bounds (they span decades); shape parameters as they are.
 """
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -18,6 +19,8 @@ class FittedField:
     lower: float  # bounds of the fitted coordinate (log10 of the value if log)
     upper: float
     log: bool = True
+    #: starting coordinate when the field is secondary (None: spread over the range)
+    start: float | None = None
 
     def value(self, x: float) -> float:
         return float(10.0**x) if self.log else float(x)
@@ -36,6 +39,13 @@ class Candidate:
         """The effect's Params fields for the fitted coordinates ``x``."""
         return {**self.fixed, **{f.name: f.value(v) for f, v in zip(self.fitted, x, strict=True)}}
 
+    def coordinates(self, fields: dict) -> np.ndarray:
+        """The fitted coordinates of an effect's Params fields (a missing field: its
+        default)."""
+        params = effect_registry.get_effect(self.effect).Params.model_validate(
+            {**self.fixed, **fields})
+        return np.array([f.coordinate(getattr(params, f.name)) for f in self.fitted])
+
     def row(self, x) -> np.ndarray:
         effect = effect_registry.get_effect(self.effect)
         params = effect.Params.model_validate(self.fields(x))
@@ -52,18 +62,23 @@ class Candidate:
     def starts(self) -> list[np.ndarray]:
         """Starting coordinates: each magnitude (log) field at a quarter, half and three
         quarters of its range, crossed with each shape field at a quarter and three quarters
-        (the fit from the no-effect optimum must not hinge on one guess)."""
-        levels = [(0.25, 0.5, 0.75) if f.log else (0.25, 0.75) for f in self.fitted]
+        (the fit from the previous optimum must not hinge on one guess); a secondary field
+        (one with a ``start``) starts there only, so it does not multiply the fits."""
+        levels = [[f.start] if f.start is not None else
+                  [f.lower + q * (f.upper - f.lower) for q in
+                   ((0.25, 0.5, 0.75) if f.log else (0.25, 0.75))] for f in self.fitted]
         grid = np.array(np.meshgrid(*levels, indexing="ij")).reshape(len(self.fitted), -1).T
-        return [self.lower + q * (self.upper - self.lower) for q in grid]
+        return list(grid)
 
 
 #: how each effect is fitted at the contact level (forces of the two-sphere test: µN to mN)
 TWO_SPHERE = {
     # the yield's travel δ too: the separation starts from the preparation's compression, and
-    # how soon the yield force turns to tension shows in the first samples (0.1 µm to 0.3 mm)
-    "paste_yield": Candidate("paste_yield", (FittedField("yield_base_N_per_m3", -1.0, 7.0),
-                                             FittedField("yield_displacement_m", -7.0, -3.5))),
+    # how soon the yield force turns to tension shows in the first samples (0.1 µm to 0.3 mm,
+    # from the default 10 µm)
+    "paste_yield": Candidate("paste_yield", (
+        FittedField("yield_base_N_per_m3", -1.0, 7.0),
+        FittedField("yield_displacement_m", -7.0, -3.5, start=-5.0))),
     "shear_thinning": Candidate("shear_thinning", (
         FittedField("coefficient_N_per_m3", -1.0, 7.0),
         FittedField("exponent", 0.1, 0.9, log=False))),
@@ -71,9 +86,10 @@ TWO_SPHERE = {
     "normal_dashpot": Candidate("normal_dashpot", (
         FittedField("coefficient_N_s_per_m", -6.0, 2.0),)),
     # μ from a thousandth to a thousand Pa·s (Carbopol's plastic viscosity is 4.9), the cut-off
-    # from 1 µm to 0.5 mm (surface roughness of glass to crushed aggregate)
-    "lubrication": Candidate("lubrication", (FittedField("viscosity_Pa_s", -3.0, 3.0),
-                                             FittedField("min_gap_m", -6.0, -3.3))),
+    # from 1 µm to 0.5 mm (surface roughness of glass to crushed aggregate), from 50 µm
+    "lubrication": Candidate("lubrication", (
+        FittedField("viscosity_Pa_s", -3.0, 3.0),
+        FittedField("min_gap_m", -6.0, -3.3, start=math.log10(5e-5)))),
 }
 
 

@@ -10,9 +10,14 @@
    the fit seeds with the effect on; then simulate the held-out seeds at the fitted value.
 4. Name the winner with the rules of ``select`` (information criterion on the fit half with
    the specimen scatter as the noise, held-out gap, a gap to explain), or none.
+5. Forward selection: with an effect named, the model with it on is the new reference (its fit
+   and held-out curves are already simulated) and the remaining candidates are tried on what
+   is left, until none passes.
 
-Every trial costs whole specimens, so this is the expensive diagnosis: (1 + candidates ×
-(TRIALS + 3)) × seeds specimens, in worker processes. docs/diagnose.md gives measured costs.
+Every trial costs whole specimens, so this is the expensive diagnosis: 2 × seeds for the
+model, then per round candidates × (TRIALS + 3) × seeds specimens at most, in worker
+processes (``expected_specimens``; the command prints it and an estimate of the time before it
+starts). docs/diagnose.md gives measured costs.
 """
 
 import time
@@ -44,16 +49,31 @@ class CompactionDiagnosis:
     stated_error: float | None
     base_fit: cmap.Residual
     base_heldout: cmap.Residual
-    candidates: list[dict]
+    candidates: list[dict]  # first round's rows (each candidate on the model as configured)
     disagreements: list[dict]
     disagreement_rows: list[dict]
-    named_effect: str | None
-    gap_before: float  # held out, the model as configured
-    gap_after: float  # held out, with the named effect (= gap_before when none)
-    #: None (the model as configured) or effect -> "fit" / "heldout" -> simulated curves
+    named_effects: list[dict]  # the forward selection, in the order added
+    #: None (the model as configured), effect (first round) or "final" -> "fit" / "heldout"
+    #: -> simulated curves
     curves: dict = field(default_factory=dict)
     failures: list[str] = field(default_factory=list)
     simulated_specimens: int = 0
+    rounds: list[list[dict]] = field(default_factory=list)
+
+    @property
+    def named_effect(self) -> str | None:
+        return self.named_effects[0]["effect"] if self.named_effects else None
+
+    @property
+    def gap_before(self) -> float:
+        """Held-out gap of the model as configured."""
+        return self.base_heldout.gap
+
+    @property
+    def gap_after(self) -> float:
+        """Held-out gap with every named effect (= gap_before when none)."""
+        return self.named_effects[-1]["gap_heldout_after"] if self.named_effects \
+            else self.gap_before
 
     @property
     def noise(self) -> float:
@@ -138,6 +158,12 @@ def fit_candidate(cand: Candidate, cfg: MixConfig, sim: Simulator, seeds: list[i
     return cand.fields([x]), tried[x][0], tried[x][1]
 
 
+def expected_specimens(seeds: int, candidates: int, trials: int = TRIALS) -> int:
+    """Specimens of a diagnosis that names nothing: the model, then one round (each later round
+    adds at most this round's count less one candidate's)."""
+    return 2 * seeds + candidates * (trials + 3) * seeds
+
+
 def diagnose_compaction(cfg: MixConfig, measured: list[MeasuredSpecimen], seeds: int = 3,
                         candidates: list[str] | None = None, trials: int = TRIALS,
                         stated_error: float | None = None, workers: int | None = None,
@@ -149,40 +175,80 @@ def diagnose_compaction(cfg: MixConfig, measured: list[MeasuredSpecimen], seeds:
     grid = cmap.strain_grid([m.curve for m in fit_m])
     meas_fit = cmap.log_ensemble([m.curve for m in fit_m], grid, stated_error)
     meas_held = cmap.log_ensemble([m.curve for m in held_m], grid, stated_error)
-    cands = [c for c in specimen_candidates(candidates) if c.effect not in cfg.contact.effects]
-    sim = Simulator(workers, progress, 2 * seeds + len(cands) * (trials + 3) * seeds)
+    left = [c for c in specimen_candidates(candidates) if c.effect not in cfg.contact.effects]
+    sim = Simulator(workers, progress, expected_specimens(seeds, len(left), trials))
     (base_curves,) = sim.curves([cfg], seeds_fit + seeds_held, "model as configured")
     if base_curves is None:
         raise UserError(f"{cfg.name}: the model as configured does not run: "
                         + "; ".join(sim.failures))
-    base_fit_curves, base_held_curves = base_curves[:seeds], base_curves[seeds:]
-    base_fit = _residual(meas_fit, base_fit_curves, grid)
-    base_held = _residual(meas_held, base_held_curves, grid)
-    rows_map = cmap.disagreement_map(base_fit, cfg.name)
-    curves = {None: {"fit": base_fit_curves, "heldout": base_held_curves}}
-    rows = []
+    ref = _Reference(cfg, {}, _residual(meas_fit, base_curves[:seeds], grid),
+                     _residual(meas_held, base_curves[seeds:], grid))
+    base = ref
+    rows_map = cmap.disagreement_map(ref.fit, cfg.name)
+    curves = {None: {"fit": base_curves[:seeds], "heldout": base_curves[seeds:]}}
+    rounds, steps = [], []
+    while left:
+        rows, found = _round(ref, left, sim, seeds_fit, seeds_held, meas_fit, meas_held, grid,
+                             trials)
+        rounds.append(rows)
+        if not steps:
+            curves.update({e: {"fit": f[2], "heldout": f[3]} for e, f in found.items()})
+        named = next((r["effect"] for r in rows if r["decision"] == "named"), None)
+        if named is None:
+            break
+        fields, res_fit, fit_curves, held_curves, res_held = found[named]
+        row = next(r for r in rows if r["effect"] == named)
+        steps.append({**{k: row[k] for k in ("effect", "params", "gap_fit_before",
+                                             "gap_fit_after", "gap_heldout_before",
+                                             "gap_heldout_after")},
+                      "delta_bic": row["score"],
+                      "misses_after": [m["description"] for m in cmap.describe(
+                          cmap.disagreement_map(res_fit, cfg.name))]})
+        effects = {**ref.effects, named: fields}
+        ref = _Reference(with_effects(cfg, effects), effects, res_fit, res_held)
+        curves["final"] = {"fit": fit_curves, "heldout": held_curves}
+        left = [c for c in left if c.effect != named]
+        if progress:
+            progress(f"[diagnose] named {named}; trying the {len(left)} others on what is left")
+    return CompactionDiagnosis(cfg.name, fit_m, held_m, seeds_fit, seeds_held, grid,
+                               stated_error, base.fit, base.heldout,
+                               rounds[0] if rounds else [], cmap.describe(rows_map), rows_map,
+                               steps, curves, sim.failures, sim.count, rounds)
+
+
+@dataclass
+class _Reference:
+    """The model a round adds candidates to: its config, the effects named so far, and its
+    residuals on the fit and held-out halves."""
+    cfg: MixConfig
+    effects: dict
+    fit: cmap.Residual
+    heldout: cmap.Residual
+
+
+def _round(ref: _Reference, cands, sim, seeds_fit, seeds_held, meas_fit, meas_held, grid,
+           trials):
+    """Each candidate added to ``ref``: (rows with decisions, effect -> (fields, fit residual,
+    fit curves, held-out curves, held-out residual))."""
+    rows, found = [], {}
     for cand in cands:
-        fields, res_fit, fit_curves = fit_candidate(cand, cfg, sim, seeds_fit, meas_fit, grid,
-                                                    trials)
+        fields, res_fit, fit_curves = fit_candidate(cand, ref.cfg, sim, seeds_fit, meas_fit,
+                                                    grid, trials)
         if fields is None:
             continue
-        held_curves = sim.curves([with_effects(cfg, {cand.effect: fields})], seeds_held,
+        held_curves = sim.curves([with_effects(ref.cfg, {cand.effect: fields})], seeds_held,
                                  f"{cand.effect} held out")[0]
         res_held = _residual(meas_held, held_curves, grid)
         if res_held is None:
             continue
-        curves[cand.effect] = {"fit": fit_curves, "heldout": held_curves}
+        found[cand.effect] = (fields, res_fit, fit_curves, held_curves, res_held)
         rows.append({"effect": cand.effect, "params": fields,
-                     "gap_fit_before": base_fit.gap, "gap_fit_after": res_fit.gap,
-                     "gap_heldout_before": base_held.gap, "gap_heldout_after": res_held.gap,
-                     "bic": res_fit.score(len(cand.fitted))})
-    base_score = base_fit.score(0)
-    named = decide(rows, base_score, base_held.gap, base_held.noise_level)
+                     "gap_fit_before": ref.fit.gap, "gap_fit_after": res_fit.gap,
+                     "gap_heldout_before": ref.heldout.gap, "gap_heldout_after": res_held.gap,
+                     "bic": res_fit.score(len(ref.effects) + len(cand.fitted))})
+    ref_score = ref.fit.score(len(ref.effects))
+    decide(rows, ref_score, ref.heldout.gap, ref.heldout.noise_level)
     for row in rows:
-        row["score"] = row["bic"] - base_score  # Δ(χ² + k ln n) on the fit half
+        row["score"] = row["bic"] - ref_score  # Δ(χ² + k ln n) on the fit half
     rows.sort(key=lambda r: r["gap_heldout_after"])
-    after = next((r["gap_heldout_after"] for r in rows if r["effect"] == named), base_held.gap)
-    return CompactionDiagnosis(cfg.name, fit_m, held_m, seeds_fit, seeds_held, grid,
-                               stated_error, base_fit, base_held, rows,
-                               cmap.describe(rows_map), rows_map, named, base_held.gap, after,
-                               curves, sim.failures, sim.count)
+    return rows, found

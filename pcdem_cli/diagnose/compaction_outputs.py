@@ -56,7 +56,10 @@ def summary(d: CompactionDiagnosis, config_path: str, measured_label: str) -> di
         "noise": d.noise,
         "disagreements": d.disagreements,
         "candidates": [{k: r[k] for k in select.CANDIDATE_KEYS} for r in d.candidates],
+        "named_effects": d.named_effects,
         "named_effect": d.named_effect,
+        "rounds": [[{k: r[k] for k in select.CANDIDATE_KEYS} for r in rows]
+                   for rows in d.rounds],
         "gap_before": d.gap_before,
         "gap_after": d.gap_after,
         "simulated_specimens": d.simulated_specimens,
@@ -71,18 +74,14 @@ def summary(d: CompactionDiagnosis, config_path: str, measured_label: str) -> di
 
 
 def config_yaml(d: CompactionDiagnosis, config_path: str) -> str:
-    """A mix config extending the diagnosed one with the named effect on (nothing else)."""
-    head = (f"# {d.mix} with the effect named by 'pcdem diagnose compaction' "
-            f"({d.named_effect or 'none named: the config as it was'})\n")
+    """A mix config extending the diagnosed one with the named effects on (nothing else)."""
+    names = ", ".join(s["effect"] for s in d.named_effects)
+    head = (f"# {d.mix} with the effects named by 'pcdem diagnose compaction' "
+            f"({names or 'none named: the config as it was'})\n")
     body = {"extends": str(Path(config_path).resolve())}
-    if d.named_effect is not None:
-        params = next(r["params"] for r in d.candidates if r["effect"] == d.named_effect)
-        body["contact"] = {"effects": {d.named_effect: params}}
+    if d.named_effects:
+        body["contact"] = {"effects": {s["effect"]: s["params"] for s in d.named_effects}}
     return head + yaml.safe_dump(body, sort_keys=False)
-
-
-def _named_row(d: CompactionDiagnosis):
-    return next((r for r in d.candidates if r["effect"] == d.named_effect), None)
 
 
 def plot_residual_map(d: CompactionDiagnosis, path: Path) -> None:
@@ -120,9 +119,10 @@ def plot_curves(d: CompactionDiagnosis, path: Path) -> None:
                     label="measured specimens" if k == 0 else None)
         before = _geometric_mean(d.curves[None][half], grid)
         ax.plot(grid, before / MPA, color="C3", lw=1.6, label="model as configured")
-        if d.named_effect is not None:
-            after = _geometric_mean(d.curves[d.named_effect][half], grid)
-            ax.plot(grid, after / MPA, color="C2", lw=1.6, label=f"+ {d.named_effect}")
+        if d.named_effects:
+            after = _geometric_mean(d.curves["final"][half], grid)
+            ax.plot(grid, after / MPA, color="C2", lw=1.6,
+                    label="+ " + " + ".join(s["effect"] for s in d.named_effects))
         seeds = d.seeds_fit if half == "fit" else d.seeds_heldout
         ax.set_title(f"{'fit' if half == 'fit' else 'held-out'} half (seeds "
                      f"{seeds[0]}-{seeds[-1]}, geometric mean)", fontsize=9)
@@ -160,14 +160,23 @@ def report(d: CompactionDiagnosis, config_path: str, measured_label: str) -> str
               f"drops by more than {select.MIN_BIC_DROP:g}, its held-out gap is at most "
               f"{select.MAX_HELDOUT_RATIO:g} of the model's as configured, and that gap "
               f"exceeds {select.MIN_GAP_OVER_NOISE:g} × the noise.", "",
-              "![candidates](candidates.png)", "", "## Decision", ""]
-    row = _named_row(d)
-    if row is not None:
-        lines.append(f"**{d.named_effect}** explains the gap: the held-out gap falls from "
-                     f"{d.gap_before:.3f} to {d.gap_after:.3f} (noise {d.noise:.3f}). "
-                     "`diagnosed_config.yaml` extends the config with the effect on.")
+              "![candidates](candidates.png)", "", "## Effects named, one by one", ""]
+    for k, step in enumerate(d.named_effects, 1):
+        left = "; ".join(step["misses_after"]) or "nowhere beyond the noise"
+        values = ", ".join(f"{n} = {v:.3g}" for n, v in step["params"].items())
+        lines.append(f"{k}. **{step['effect']}** ({values}): held-out gap "
+                     f"{step['gap_heldout_before']:.3f}"
+                     f" → {step['gap_heldout_after']:.3f}, Δ score {step['delta_bic']:.1f}. "
+                     f"Still missed after it: {left}.")
+    last = d.rounds[-1] if d.rounds else []
+    why = ("; ".join(f"{r['effect']}: {r['decision']}" for r in last) if last
+           else "no candidate left")
+    if d.named_effects:
+        lines += ["", f"Stopped ({why}). Held-out gap {d.gap_before:.3f} → {d.gap_after:.3f} "
+                  f"(noise {d.noise:.3f}). `diagnosed_config.yaml` extends the config with the "
+                  "effects on."]
     else:
-        lines.append(("No single candidate explains the gap" if d.gap_before >
+        lines.append(("No candidate explains the gap" if d.gap_before >
                       select.MIN_GAP_OVER_NOISE * d.noise else
                       "The model fits within the noise: no effect is needed")
                      + f" (held-out gap {d.gap_before:.3f}, noise {d.noise:.3f}).")

@@ -106,3 +106,17 @@ def fit_with(candidate: Candidate, base: JointFit, curves: list[TwoSphereCurve],
 
 def _samples(curves) -> int:
     return int(sum(c.force_N.size for c in curves))
+
+
+def fit_effects(candidates: tuple[Candidate, ...], values: dict[str, dict],
+                starts: list[dict], curves: list[TwoSphereCurve],
+                setup: TwoSphereSetup) -> JointFit:
+    """The law and ``candidates`` fitted together, from each Burger start of ``starts`` with
+    the effects at ``values`` ({effect: Params fields}, clipped into the fitted bounds)."""
+    lower = np.concatenate([bf.LOWER, *(c.lower for c in candidates)])
+    upper = np.concatenate([bf.UPPER, *(c.upper for c in candidates)])
+    tail = np.concatenate([c.coordinates(values[c.effect]) for c in candidates])
+    best = min((_solve(np.clip(np.concatenate([bf.to_vector(b), tail]), lower, upper), lower,
+                       upper, curves, setup, candidates) for b in starts),
+               key=lambda r: r.cost)
+    return JointFit(candidates, best.x, float(best.cost), _samples(curves))

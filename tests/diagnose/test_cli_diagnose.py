@@ -1,4 +1,5 @@
-"""`pcdem synth shyshko --effect` and `pcdem diagnose shyshko` as a user runs them."""
+"""`pcdem synth shyshko --effect`, `pcdem diagnose shyshko` and `pcdem calibrate shyshko
+--effects` as a user runs them."""
 
 import json
 
@@ -43,8 +44,9 @@ def test_diagnose_writes_the_documented_outputs(diagnosed):
                                                                       "10"}
     assert all("description" in x for x in summary["disagreements"])
     for name in ("residual_map.png", "candidates.png", "curves.png", "report.md",
-                 "candidates.csv", "named_effects.csv", "disagreement.csv"):
+                 "candidates.csv", "disagreement.csv"):
         assert (out / name).stat().st_size > 500, name
+    assert (out / "named_effects.csv").read_text().splitlines()[1].startswith("1,capillary,")
     assert "1. **capillary** (surface_tension_N_per_m = " in (out / "report.md").read_text()
 
 
@@ -54,6 +56,45 @@ def test_the_diagnosed_contact_block_is_a_valid_config_with_the_effect_on(diagno
     contact = ContactConfig.model_validate(block)
     gamma = contact.effects["capillary"].surface_tension_N_per_m
     assert gamma == pytest.approx(1e-3, rel=0.1)
+
+
+def test_calibration_with_the_diagnosed_effects_fits_them_with_the_law(diagnosed):
+    _, out = diagnosed
+    runner = CliRunner()
+    result = runner.invoke(cli.app, [
+        "calibrate", "shyshko", "--data", str(out.parent / "data"), "--out",
+        str(out.parent / "cal"), "--starts", "2", "--effects",
+        str(out / "diagnosed_contact.yaml")])  # fmt: skip
+    assert result.exit_code == 0, result.output
+    summary = json.loads((out.parent / "cal" / "calibration.json").read_text())
+    assert set(summary["effects"]) == {"capillary"}
+    gamma = summary["effects"]["capillary"]["surface_tension_N_per_m"]
+    assert gamma == pytest.approx(1e-3, rel=0.1)  # the hidden value, fitted at 200 mm/min
+    for speed, r2 in summary["r2_with_effects"].items():
+        assert r2 > summary["r2"][speed], speed  # the law alone misses the pull
+    assert "r2_with_effects" in (out.parent / "cal" / "r2.csv").read_text()
+    assert "With the named effects" in (out.parent / "cal" / "report.md").read_text()
+
+
+def _effects_file(tmp_path, text):
+    path = tmp_path / "effects.yaml"
+    path.write_text(text)
+    return ["calibrate", "shyshko", "--effects", str(path)]
+
+
+@pytest.mark.parametrize("text, message", [
+    ("contact:\n  effects:\n    glue: {}\n", "contact.effects.glue: unknown effect; allowed: "),
+    ("effects:\n  wall_adhesion: {shear_base_N_per_m3: 1.0}\n",
+     "effects.wall_adhesion: does not apply to the two-sphere test"),
+    ("effects:\n  lubrication: {viscosity_Pa_s: -1.0}\n",
+     "effects.lubrication.viscosity_Pa_s: Input should be greater than 0"),
+    ("contact:\n  burger: {}\n", "contact.effects: expected a mapping of effects"),
+])
+def test_bad_effects_files_exit_2_with_one_line(monkeypatch, capsys, tmp_path, text, message):
+    code, _, err = pcdem_main(monkeypatch, capsys, *_effects_file(tmp_path, text), "--out",
+                              tmp_path / "x")
+    assert code == 2
+    assert len(err) == 1 and message in err[0], err
 
 
 @pytest.mark.parametrize("args, message", [

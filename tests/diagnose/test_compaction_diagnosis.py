@@ -69,9 +69,14 @@ def test_the_hidden_wall_shear_is_named_and_the_held_out_gap_shrinks(diagnosis):
     assert rows["capillary"]["decision"].startswith("rejected")
     fitted = rows["wall_adhesion"]["params"]["shear_base_N_per_m3"]
     assert 1e10 < fitted < 1e12  # the hidden 1e11, within the trial grid's resolution
-    # 2 × 2 seeds for the model as configured, then per candidate 3 trials + at most 2
-    # refinements + the held-out half
-    assert 2 * 2 + 2 * (3 + 1 + 1) * 2 <= d.simulated_specimens <= 2 * 2 + 2 * (3 + 2 + 1) * 2
+    # forward selection: wall_adhesion named, then capillary tried on what is left and rejected
+    assert [step["effect"] for step in d.named_effects] == ["wall_adhesion"]
+    assert len(d.rounds) == 2 and [r["effect"] for r in d.rounds[1]] == ["capillary"]
+    assert d.rounds[1][0]["decision"].startswith("rejected")
+    assert d.rounds[1][0]["gap_heldout_before"] == pytest.approx(d.gap_after)
+    # 2 × 2 seeds for the model as configured, then per candidate and round 3 trials + at
+    # most 2 refinements + the held-out half: two candidates in round 1, one in round 2
+    assert 2 * 2 + 3 * (3 + 1 + 1) * 2 <= d.simulated_specimens <= 2 * 2 + 3 * (3 + 2 + 1) * 2
 
 
 def test_the_files_of_the_diagnosis(diagnosis, tmp_path):
@@ -80,7 +85,9 @@ def test_the_files_of_the_diagnosis(diagnosis, tmp_path):
         assert (tmp_path / name).stat().st_size > 0
     summary = json.loads((tmp_path / "diagnosis.json").read_text())
     assert summary["named_effect"] == "wall_adhesion"
-    assert {"disagreements", "candidates", "gap_before", "gap_after"} <= set(summary)
+    assert {"disagreements", "candidates", "gap_before", "gap_after", "named_effects",
+            "rounds"} <= set(summary)
+    assert [s["effect"] for s in summary["named_effects"]] == ["wall_adhesion"]
     assert set(summary["candidates"][0]) >= {"effect", "params", "gap_fit_before",
                                              "gap_fit_after", "gap_heldout_before",
                                              "gap_heldout_after", "score"}

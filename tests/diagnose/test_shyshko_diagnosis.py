@@ -33,7 +33,13 @@ def test_every_effect_for_the_two_sphere_test_is_a_candidate_and_is_tested():
     assert set(HIDDEN) == applying <= set(TWO_SPHERE)
 
 
-@pytest.mark.parametrize("effect", sorted(HIDDEN))
+#: the default suite runs one case of each kind; the rest of the matrix (30-60 s each, forward
+#: selection's second round included) is marked slow
+FAST = "shear_thinning"
+
+
+@pytest.mark.parametrize("effect", [e if e == FAST else pytest.param(e, marks=pytest.mark.slow)
+                                    for e in sorted(HIDDEN)])
 def test_a_hidden_effect_is_named_and_the_heldout_gap_shrinks_by_half(reference, effect):
     data = make_model_data(ModelRecipe(effects={effect: HIDDEN[effect]}, seed=3), reference)
     d = diagnose_shyshko(data, starts=STARTS)
@@ -57,7 +63,7 @@ def test_two_effects_hidden_together_are_both_named(reference):
             assert d.final.effects[effect][name] == pytest.approx(value, rel=0.1), name
 
 
-@pytest.mark.parametrize("seed", [1, 2])
+@pytest.mark.parametrize("seed", [1, pytest.param(2, marks=pytest.mark.slow)])
 def test_null_control_names_nothing(reference, seed):
     d = diagnose_shyshko(make_model_data(ModelRecipe(seed=seed), reference), starts=STARTS)
     assert d.named_effect is None, d.candidates
@@ -65,6 +71,7 @@ def test_null_control_names_nothing(reference, seed):
     assert all(r["decision"].startswith("rejected") for r in d.candidates)
 
 
+@pytest.mark.slow  # about 2 minutes: three rounds of the forward selection
 def test_independent_bingham_data_name_the_squeeze_film_and_the_yield_stress(reference):
     d = diagnose_shyshko(reference, starts=STARTS)
     named = [s["effect"] for s in d.named_effects]

@@ -1,0 +1,49 @@
+"""The effects file of ``pcdem calibrate shyshko --effects``: which effects the law is fitted
+with, and the values to start from.
+
+The file ``pcdem diagnose shyshko`` writes, ``diagnosed_contact.yaml`` (a ``contact:`` block
+with ``effects`` and the refitted ``burger`` values), or any YAML with an ``effects:`` mapping
+of the same form (``{effect: {field: value}}``). Every named effect must apply to the
+two-sphere test; its values are validated like a config's.
+"""
+
+from pathlib import Path
+
+import pydantic
+import yaml
+
+from ..errors import UserError
+from ..laws.effects import registry as effect_registry
+from .candidates import TWO_SPHERE
+
+
+def read_effects(path: Path) -> tuple[dict[str, dict], dict | None]:
+    """({effect: Params fields}, the Burger values to start from or None)."""
+    try:
+        doc = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except OSError as e:
+        raise UserError(f"{path}: cannot read the effects file ({e.strerror})") from e
+    except yaml.YAMLError as e:
+        raise UserError(f"{path}: not valid YAML ({str(e).splitlines()[0]})") from e
+    block = doc.get("contact", doc) if isinstance(doc, dict) else None
+    effects = block.get("effects") if isinstance(block, dict) else None
+    where = "contact.effects" if isinstance(doc, dict) and "contact" in doc else "effects"
+    if not isinstance(effects, dict) or not effects:
+        raise UserError(f"{path}: {where}: expected a mapping of effects to fit with the law "
+                        "(the diagnosed_contact.yaml 'pcdem diagnose shyshko' writes)")
+    allowed = ", ".join(TWO_SPHERE)
+    out = {}
+    for name, fields in effects.items():
+        if name not in TWO_SPHERE:
+            known = "unknown effect" if name not in effect_registry.effect_names() else \
+                "does not apply to the two-sphere test"
+            raise UserError(f"{path}: {where}.{name}: {known}; allowed: {allowed}")
+        try:
+            params = effect_registry.get_effect(name).Params.model_validate(fields or {})
+        except pydantic.ValidationError as e:
+            err = e.errors()[0]
+            field = ".".join(str(x) for x in err["loc"])
+            raise UserError(f"{path}: {where}.{name}.{field}: {err['msg']}") from e
+        out[name] = params.model_dump()
+    burger = block.get("burger") if isinstance(block.get("burger"), dict) else None
+    return out, burger
