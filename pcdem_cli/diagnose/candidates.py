@@ -90,6 +90,10 @@ TWO_SPHERE = {
     "lubrication": Candidate("lubrication", (
         FittedField("viscosity_Pa_s", -3.0, 3.0),
         FittedField("min_gap_m", -6.0, -3.3, start=math.log10(5e-5)))),
+    # τ_y from 1 mPa to 10 kPa (Carbopol's Bingham yield stress is 42 Pa), δ as paste_yield's
+    "film_yield": Candidate("film_yield", (
+        FittedField("yield_stress_Pa", -3.0, 4.0),
+        FittedField("yield_displacement_m", -7.0, -3.5, start=-5.0))),
 }
 
 

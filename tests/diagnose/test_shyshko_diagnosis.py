@@ -19,6 +19,7 @@ HIDDEN = {
     "capillary": {"surface_tension_N_per_m": 1.0e-3},
     "normal_dashpot": {"coefficient_N_s_per_m": 0.02},
     "lubrication": {"viscosity_Pa_s": 1.0, "min_gap_m": 1.0e-4},
+    "film_yield": {"yield_stress_Pa": 0.3},
 }
 
 

@@ -1,7 +1,8 @@
 """The effects library, each against its closed form: yield (rate independent, opposite to
 the motion), shear thinning (force ∝ rate^n), capillary adhesion (4πR*γ, Derjaguin), the paste
 on the mould (walls only), rolling resistance (k_r·θ up to μ_r·R*·|F_n|), the squeeze film
-(Reynolds' pressure integrated over the film), and what every effect declares about itself."""
+(Reynolds' pressure integrated over the film), the plastic film (the yield stress's pressure
+integrated likewise), and what every effect declares about itself."""
 
 import math
 
@@ -14,6 +15,7 @@ from pcdem_cli.laws.contract import contact
 from pcdem_cli.laws.effects import (
     capillary,
     chain,
+    film_yield,
     lubrication,
     paste_yield,
     registry,
@@ -175,12 +177,14 @@ def test_every_effect_states_what_it_adds_to_the_stable_step():
         "capillary": {"surface_tension_N_per_m": 0.07},
         "wall_adhesion": {"shear_base_N_per_m3": 3e9},
         "lubrication": {"viscosity_Pa_s": 2.0, "min_gap_m": 4e-5},
+        "film_yield": {"yield_stress_Pa": 40.0},
         "rolling_resistance": {"coefficient": 0.1, "tangential_stiffness_N_per_m": 2e3},
     }
     values = {"normal_dashpot": (0.0, 3.0), "paste_yield": (0.0, 0.0),  # capped by the step
               "shear_thinning": (0.0, 0.5 * 1e9 * volume / 1e-3), "capillary": (0.0, 0.0),
               "wall_adhesion": (3e9 * volume / 1e-5, 0.0),
               "lubrication": (0.0, 6.0 * math.pi * 2.0 * radius**2 / 4e-5),  # at the cut-off
+              "film_yield": (0.0, 0.0),  # capped by the step, as paste_yield
               "rolling_resistance": (2.5 * 2e3, 0.0)}
     assert set(expected) == set(registry.effect_names())
     total = [0.0, 0.0]
@@ -320,3 +324,57 @@ def test_squeeze_film_viscosity_is_scaled_by_K_like_table_2():
     p = lubrication.Params(viscosity_Pa_s=2.0)
     assert registry.scaled(lubrication, p, 1e5).viscosity_Pa_s == pytest.approx(2e5)
     assert registry.scaled(lubrication, p, 1e5).min_gap_m == p.min_gap_m
+
+
+# Plastic film: |dp/ds| = 2τ_y/h(s) over the same film as the squeeze film.
+def plastic_film_force(h, h_edge, tau, r_star):
+    """p(s) = 2τ_y ∫ₛᵃ dσ/h(σ), integrated over the film disc (numerically)."""
+    edge = math.sqrt(2.0 * r_star * (h_edge - h))
+
+    def pressure(s):
+        return 2.0 * tau * quad(lambda x: 1.0 / (h + x * x / (2 * r_star)), s, edge,
+                                epsabs=0.0, epsrel=1e-11)[0]
+
+    return quad(lambda s: 2.0 * math.pi * s * pressure(s), 0.0, edge, epsabs=0.0,
+                epsrel=1e-10, limit=200)[0]
+
+
+def _film_path(speeds, params=(40.0, 1e-5), u=U, dt=1e-4):
+    hist = np.zeros(1)
+    out = [film_yield.apply(contact(u, v, dt, R, T, R, T), ZERO, np.array(params), hist)[0]
+           for v in speeds]
+    return np.array(out)
+
+
+@pytest.mark.parametrize("gap", [1e-5, 3e-4, 1.5e-3])
+def test_film_yield_is_the_plastic_pressure_over_the_paste_film(gap):
+    tau = 40.0
+    limit = film_yield.film_limit(gap, 2 * T, R / 2, tau)
+    assert limit == pytest.approx(plastic_film_force(gap, 2 * T, tau, R / 2), rel=1e-7)
+    forces = _film_path([1e-3] * 150, params=(tau, 1e-5), u=2 * T - gap)  # 15 µm > δ: held
+    assert forces[-1] == pytest.approx(limit, rel=1e-12)
+
+
+def test_film_yield_peaks_at_core_contact_and_vanishes_as_the_layers_part():
+    tau, r_star = 40.0, R / 2
+    at_contact = film_yield.film_limit(0.0, 2 * T, r_star, tau)
+    assert at_contact == pytest.approx(4 * math.pi * tau * r_star * math.sqrt(2 * r_star * 2 * T))
+    assert film_yield.film_limit(-1e-5, 2 * T, r_star, tau) == at_contact  # cores overlapping
+    gaps = np.linspace(0.0, 2 * T, 9)
+    values = [film_yield.film_limit(g, 2 * T, r_star, tau) for g in gaps]
+    assert all(a > b for a, b in zip(values[:-1], values[1:], strict=True))  # falls ...
+    assert values[-1] == 0.0  # ... to nothing where the layers part
+
+
+def test_film_yield_opposes_the_motion_at_any_speed_and_reverses_through_its_spring():
+    limit = film_yield.film_limit(2 * T - U, 2 * T, R / 2, 40.0)
+    slow, fast = _film_path([1e-4] * 2000), _film_path([1e-1] * 5)
+    assert slow[-1] == pytest.approx(limit) and fast[-1] == pytest.approx(limit)
+    back = _film_path([1e-3] * 300 + [-1e-3] * 300)
+    assert back[299] == pytest.approx(limit) and back[-1] == pytest.approx(-limit)
+    assert -limit < back[300] < limit  # a reversal crosses over within 2δ, not at once
+
+
+def test_film_yield_stress_is_scaled_by_K_like_table_2():
+    p = film_yield.Params(yield_stress_Pa=42.0)
+    assert registry.scaled(film_yield, p, 1e5).yield_stress_Pa == pytest.approx(4.2e6)

@@ -31,6 +31,7 @@ import math
 from numba import njit
 from pydantic import Field
 
+from pcdem_cli.laws.effects.common import core_radius
 from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "lubrication"
@@ -66,7 +67,7 @@ def apply(c, f, params, hist):
     fn, ftx, fty, ftz, mx, my, mz = f
     if c.u <= 0.0:
         return fn, ftx, fty, ftz, mx, my, mz
-    r_star = c.r_i if c.wall else c.r_i * c.r_j / (c.r_i + c.r_j)
+    r_star = core_radius(c.r_i, c.r_j, c.wall)
     h_edge = c.t_i + c.t_j
     g = max(h_edge - c.u, params[1])
     if g >= h_edge:

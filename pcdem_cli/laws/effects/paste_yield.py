@@ -33,6 +33,8 @@ rest, worse still.
 from numba import njit
 from pydantic import Field
 
+from pcdem_cli.laws.effects import common
+from pcdem_cli.laws.effects.common import yield_element
 from pcdem_cli.laws.geometry import paste_overlap_volume
 from pcdem_cli.schema import Positive, StrictModel
 
@@ -59,9 +61,8 @@ def pack(p: Params) -> list[float]:
     return [p.yield_base_N_per_m3, p.yield_displacement_m]
 
 
-#: the cap of the yield spring, k_y ≤ STEP_RESOLVED·m_eff/Δt²: (2 × 0.2)², the stiffness a
-#: pair of effective mass m_eff resolves at ω·Δt = 0.4 (engine.numerics)
-STEP_RESOLVED = 0.16
+#: the cap of the yield spring, k_y ≤ STEP_RESOLVED·m_eff/Δt² (``common.STEP_RESOLVED``)
+STEP_RESOLVED = common.STEP_RESOLVED
 
 
 def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
@@ -77,8 +78,6 @@ def apply(c, f, params, hist):
         hist[0] = 0.0
         return fn, ftx, fty, ftz, mx, my, mz
     limit = params[0] * paste_overlap_volume(c.u, c.r_i, c.t_i, c.r_j, c.t_j, c.wall)
-    stiffness = min(limit / params[1], STEP_RESOLVED * c.m_eff / (c.dt * c.dt))
-    held = hist[0] + stiffness * c.u_dot * c.dt
-    held = min(max(held, -limit), limit)
+    held = yield_element(hist[0], limit, params[1], c.u_dot, c.dt, c.m_eff)
     hist[0] = held
     return fn + held, ftx, fty, ftz, mx, my, mz

@@ -19,6 +19,7 @@ import numpy as np
 from ..contract import check_effect, check_registry
 from . import (
     capillary,
+    film_yield,
     lubrication,
     normal_dashpot,
     paste_yield,
@@ -30,7 +31,7 @@ from . import (
 #: the registry, in order of application. Rolling resistance comes last: its torque limit uses
 #: the normal force with every other effect in it.
 EFFECTS: tuple[ModuleType, ...] = (normal_dashpot, paste_yield, shear_thinning, capillary,
-                                   wall_adhesion, lubrication, rolling_resistance)
+                                   wall_adhesion, lubrication, film_yield, rolling_resistance)
 check_registry(EFFECTS, check_effect)
 HEADER = 2  # floats per effect in the header: parameter offset, history offset
 
