@@ -22,7 +22,7 @@ from ..io.two_sphere_csv import TwoSphereData
 from . import disagreement as dis
 from .candidates import two_sphere_candidates
 from .select import bic, decide, gap
-from .two_sphere_fit import JointFit, fit_base, fit_with
+from .two_sphere_fit import JointFit, fit_base, fit_with, refit_from
 
 
 @dataclass
@@ -98,15 +98,42 @@ class _Split:
                 gap([curves[s] for s in self.held_s], [model[s] for s in self.held_s]))
 
 
+POLISH_ROUNDS = 3
+#: a refit of the current model counts as better when it lowers the cost by this share
+POLISH_GAIN = 0.01
+
+
 def _round(split: _Split, current: JointFit, cands, noise: float):
-    """Every candidate added to ``current``: (rows with decisions, fits, models, named)."""
+    """Every candidate added to ``current``: (rows with decisions, fits, models, named, the
+    current model as compared).
+
+    A candidate that passes is checked against its own optimum: the current model is refitted
+    from there (the candidate's values dropped), so a candidate cannot win by having found a
+    better optimum of the law it shares rather than by its own term; if that refit is better,
+    it becomes the current model and the candidates are fitted from it and judged again (at
+    most ``POLISH_ROUNDS`` times).
+    """
     curves = [split.data.curves[s] for s in split.fit_s]
+    for _ in range(POLISH_ROUNDS):
+        fits = {c.effect: fit_with(c, current, curves, split.setup) for c in cands}
+        models = {e: split.model(f) for e, f in fits.items()}
+        rows, named = _judge(split, current, cands, fits, models, noise)
+        polished = current
+        for row in rows:
+            if row["passes"]:
+                polished = refit_from(polished, fits[row["effect"]], curves, split.setup)
+        if polished.cost >= (1.0 - POLISH_GAIN) * current.cost:
+            break
+        current = polished
+    return rows, fits, models, named, current
+
+
+def _judge(split: _Split, current: JointFit, cands, fits, models, noise: float):
     now_fit, now_held = split.gaps(split.model(current))
     now_bic = bic(current.cost, current.n_samples, current.n_params)
-    rows, fits, models = [], {}, {}
+    rows = []
     for cand in cands:
-        fit = fits[cand.effect] = fit_with(cand, current, curves, split.setup)
-        model = models[cand.effect] = split.model(fit)
+        fit, model = fits[cand.effect], models[cand.effect]
         after_fit, after_held = split.gaps(model)
         rows.append({"effect": cand.effect, "params": fit.effects[cand.effect],
                      "gap_fit_before": now_fit, "gap_fit_after": after_fit,
@@ -116,7 +143,7 @@ def _round(split: _Split, current: JointFit, cands, noise: float):
     for row in rows:
         row["score"] = row["bic"] - now_bic  # ΔBIC on the fit data (negative: better)
     rows.sort(key=lambda r: r["gap_heldout_after"])
-    return rows, fits, models, named
+    return rows, named
 
 
 def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
@@ -136,20 +163,23 @@ def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
         if progress:
             progress(f"round {len(rounds) + 1}: {len(left)} candidates on "
                      + (" + ".join(["law", *current.effects]) or "law"))
-        rows, fits, round_models, named = _round(split, current, left, noise)
+        rows, fits, round_models, named, current = _round(split, current, left, noise)
         rounds.append(rows)
         if not steps:
+            if current is not base:  # the law alone, refitted from a candidate's optimum
+                base, base_model = current, split.model(current)
+                rows_map = dis.disagreement_map(data.curves, base_model)
+                models[None], r2["no effect"] = base_model, _r2(data, base_model)
             first_fits = fits
             for effect, model in round_models.items():
                 models[effect], r2[effect] = model, _r2(data, model)
         if named is None:
             break
         current = fits[named]
-        models["final"] = round_models[named]
         steps.append(_step_row(next(r for r in rows if r["effect"] == named), data,
                                round_models[named]))
         left = [c for c in left if c.effect != named]
-    models.setdefault("final", base_model)
+    models["final"] = split.model(current)
     r2["final"] = _r2(data, models["final"])
     return Diagnosis(data, fit_s, held_s, noise, base, first_fits, rounds[0] if rounds else [],
                      dis.describe(rows_map), rows_map, steps, current, r2, models, rounds,

@@ -120,3 +120,14 @@ def fit_effects(candidates: tuple[Candidate, ...], values: dict[str, dict],
                        upper, curves, setup, candidates) for b in starts),
                key=lambda r: r.cost)
     return JointFit(candidates, best.x, float(best.cost), _samples(curves))
+
+
+def refit_from(fit: JointFit, other: JointFit, curves: list[TwoSphereCurve],
+               setup: TwoSphereSetup) -> JointFit:
+    """``fit``'s model refitted from ``other``'s optimum (``other`` is ``fit`` with effects
+    added: their coordinates are dropped), kept only if it is better."""
+    cands = fit.candidates
+    lower = np.concatenate([bf.LOWER, *(c.lower for c in cands)])
+    upper = np.concatenate([bf.UPPER, *(c.upper for c in cands)])
+    r = _solve(np.clip(other.x[:fit.x.size], lower, upper), lower, upper, curves, setup, cands)
+    return JointFit(cands, r.x, float(r.cost), fit.n_samples) if r.cost < fit.cost else fit

@@ -25,7 +25,7 @@ from ...jit import INLINE
 from . import registry
 
 HEADER = registry.HEADER
-MAX_EFFECTS = 8  # fixed slots of the compiled chain
+MAX_EFFECTS = 12  # fixed slots of the compiled chain
 #: the effects compiled into the chain (the registry when this module was imported)
 COMPILED = registry.EFFECTS
 N_EFFECTS = len(COMPILED)
@@ -38,7 +38,7 @@ def _unused_slot(c, f, params, hist):
     return f
 
 
-_S0, _S1, _S2, _S3, _S4, _S5, _S6, _S7 = tuple(
+_S0, _S1, _S2, _S3, _S4, _S5, _S6, _S7, _S8, _S9, _S10, _S11 = tuple(
     njit(**INLINE)(e.apply.py_func) for e in COMPILED) + (_unused_slot,) * (MAX_EFFECTS - N_EFFECTS)
 
 
@@ -86,4 +86,20 @@ def apply_effects(c, f, params, hist):
         p, h = _offsets(params, 7)
         if params[p] != 0.0:
             f = _S7(c, f, params[p + 1 :], hist[h:])
+    if N_EFFECTS > 8:
+        p, h = _offsets(params, 8)
+        if params[p] != 0.0:
+            f = _S8(c, f, params[p + 1 :], hist[h:])
+    if N_EFFECTS > 9:
+        p, h = _offsets(params, 9)
+        if params[p] != 0.0:
+            f = _S9(c, f, params[p + 1 :], hist[h:])
+    if N_EFFECTS > 10:
+        p, h = _offsets(params, 10)
+        if params[p] != 0.0:
+            f = _S10(c, f, params[p + 1 :], hist[h:])
+    if N_EFFECTS > 11:
+        p, h = _offsets(params, 11)
+        if params[p] != 0.0:
+            f = _S11(c, f, params[p + 1 :], hist[h:])
     return f
