@@ -27,17 +27,25 @@ def shyshko(
     seed: int = typer.Option(0, "--seed", help="seed of the start points"),
     bridge_volume_uL: float = typer.Option(27.0, "--bridge-volume-uL", min=0.001),
     sphere_diameter_mm: float = typer.Option(10.0, "--sphere-diameter-mm", min=0.001),
+    effects: list[str] = typer.Option([], "--candidate", help="only this candidate effect, "
+                                      "repeatable; default: every one that applies"),
 ) -> None:
     """Fit the Burger law, map where it misses, try every candidate effect on held-out
     speeds, name the one that explains most of the gap, add it and try the others on what is
     left, until none passes (or name none)."""
     from ..calibrate.two_sphere_setup import TwoSphereSetup
     from ..data import shyshko_reference_csv
+    from ..diagnose.candidates import TWO_SPHERE, two_sphere_candidates
     from ..diagnose.outputs import write_diagnosis
     from ..diagnose.shyshko import choose_speeds, diagnose_shyshko
+    from ..errors import UserError
     from ..io.two_sphere_csv import read_two_sphere
 
     check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
+    unknown = [e for e in effects if e not in TWO_SPHERE]
+    if unknown:
+        raise UserError(f"--candidate {unknown[0]!r}: allowed "
+                        f"{', '.join(c.effect for c in two_sphere_candidates())}")
     label = "the shipped reference (squeeze flow)" if data is None else str(data)
     measured = read_two_sphere(shyshko_reference_csv() if data is None else data)
     fit, held = choose_speeds(measured, fit_speeds or None)  # a bad choice fails before work
@@ -46,7 +54,8 @@ def shyshko(
     setup = TwoSphereSetup(core_radius_m=0.5e-3 * sphere_diameter_mm,
                            bridge_volume_m3=1e-9 * bridge_volume_uL)
     d = diagnose_shyshko(measured, fit_speeds or None, starts, seed, setup,
-                         progress=lambda line: typer.echo(f"  {line}", err=True))
+                         progress=lambda line: typer.echo(f"  {line}", err=True),
+                         candidates=effects or None)
     written = write_diagnosis(d, out, label)
     for x in d.disagreements:
         typer.echo(f"  misses: {x['description']}")

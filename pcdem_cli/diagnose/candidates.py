@@ -97,10 +97,12 @@ TWO_SPHERE = {
 }
 
 
-def two_sphere_candidates() -> list[Candidate]:
+def two_sphere_candidates(names: list[str] | None = None) -> list[Candidate]:
     """Every registered effect that applies to the two-sphere test (a contract test checks
-    that each has a fitting spec here)."""
-    return [TWO_SPHERE[e.NAME] for e in effect_registry.EFFECTS if "two_sphere" in e.APPLIES_TO]
+    that each has a fitting spec here), or those of ``names``."""
+    known = [TWO_SPHERE[e.NAME] for e in effect_registry.EFFECTS
+             if "two_sphere" in e.APPLIES_TO]
+    return known if names is None else [c for c in known if c.effect in names]
 
 
 #: how each effect is fitted at the specimen level: one magnitude each, the shape parameters

@@ -41,6 +41,7 @@ class Diagnosis:
     r2: dict[str, dict[float, float]]  # "no effect" / effect (first round) / "final"
     models: dict  # None (the law alone), effect (first round) or "final" -> speed -> force
     rounds: list[list[dict]]  # every round's candidate rows
+    final_heldout_gap: float
     setup: TwoSphereSetup = TwoSphereSetup()
 
     @property
@@ -55,9 +56,8 @@ class Diagnosis:
 
     @property
     def gap_after(self) -> float:
-        """Held-out gap with every named effect (= gap_before when none)."""
-        return self.named_effects[-1]["gap_heldout_after"] if self.named_effects \
-            else self.gap_before
+        """Held-out gap with every named effect (the law alone's when none is named)."""
+        return self.final_heldout_gap
 
     def model(self, effect: str | None) -> dict[float, np.ndarray]:
         """Force at every sample of every speed: the law alone (None), with one effect
@@ -114,10 +114,12 @@ def _round(split: _Split, current: JointFit, cands, noise: float):
     most ``POLISH_ROUNDS`` times).
     """
     curves = [split.data.curves[s] for s in split.fit_s]
-    for _ in range(POLISH_ROUNDS):
+    for attempt in range(POLISH_ROUNDS):
         fits = {c.effect: fit_with(c, current, curves, split.setup) for c in cands}
         models = {e: split.model(f) for e, f in fits.items()}
         rows, named = _judge(split, current, cands, fits, models, noise)
+        if attempt == POLISH_ROUNDS - 1:
+            break
         polished = current
         for row in rows:
             if row["passes"]:
@@ -148,7 +150,9 @@ def _judge(split: _Split, current: JointFit, cands, fits, models, noise: float):
 
 def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
                      starts: int = 12, seed: int = 0,
-                     setup: TwoSphereSetup = TwoSphereSetup(), progress=None) -> Diagnosis:
+                     setup: TwoSphereSetup = TwoSphereSetup(), progress=None,
+                     candidates: list[str] | None = None) -> Diagnosis:
+    """``candidates``: only these effects (default: every one that applies)."""
     fit_s, held_s = choose_speeds(data, fit_speeds)
     split = _Split(data, fit_s, held_s, setup)
     noise = float(np.mean([dis.noise_sigma(c.force_N) / np.abs(c.force_N).max()
@@ -157,7 +161,7 @@ def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
     base_model = split.model(base)
     rows_map = dis.disagreement_map(data.curves, base_model)
     models, r2 = {None: base_model}, {"no effect": _r2(data, base_model)}
-    current, left, steps, rounds = base, two_sphere_candidates(), [], []
+    current, left, steps, rounds = base, two_sphere_candidates(candidates), [], []
     first_fits: dict[str, JointFit] = {}
     while left:
         if progress:
@@ -183,7 +187,7 @@ def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
     r2["final"] = _r2(data, models["final"])
     return Diagnosis(data, fit_s, held_s, noise, base, first_fits, rounds[0] if rounds else [],
                      dis.describe(rows_map), rows_map, steps, current, r2, models, rounds,
-                     setup)
+                     split.gaps(models["final"])[1], setup)
 
 
 def _step_row(row: dict, data: TwoSphereData, model) -> dict:

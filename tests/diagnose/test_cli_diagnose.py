@@ -26,8 +26,11 @@ def diagnosed(tmp_path_factory):
     synth = runner.invoke(cli.app, ["synth", "shyshko", "--effect", "capillary=1e-3",
                                     "--out", str(root / "data"), "--seed", "4"])
     assert synth.exit_code == 0, synth.output
+    # three candidates keep it short; the full library is the matrix of test_shyshko_diagnosis
     result = runner.invoke(cli.app, ["diagnose", "shyshko", "--data", str(root / "data"),
-                                     "--out", str(root / "out"), "--starts", "4"])
+                                     "--out", str(root / "out"), "--starts", "4",
+                                     "--candidate", "capillary", "--candidate", "paste_yield",
+                                     "--candidate", "normal_dashpot"])
     return result, root / "out"
 
 
@@ -103,6 +106,7 @@ def test_bad_effects_files_exit_2_with_one_line(monkeypatch, capsys, tmp_path, t
      "--effect: capillary.surface_tension_N_per_m: Input should be greater than 0"),
     (["synth", "shyshko", "--effect", "capillary"], "expected NAME=VALUE"),
     (["diagnose", "shyshko", "--fit-speed", "33"], "--fit-speed 33 not in the data"),
+    (["diagnose", "shyshko", "--candidate", "glue"], "--candidate 'glue': allowed "),
 ])
 def test_user_mistakes_exit_2_with_one_line(monkeypatch, capsys, tmp_path, args, message):
     code, _, err = pcdem_main(monkeypatch, capsys, *args, "--out", tmp_path / "x")

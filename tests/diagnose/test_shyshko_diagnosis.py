@@ -55,8 +55,9 @@ def test_a_hidden_effect_is_named_and_the_heldout_gap_shrinks_by_half(reference,
 
 def test_two_effects_hidden_together_are_both_named(reference):
     hidden = {e: HIDDEN[e] for e in ("lubrication", "capillary")}
+    # with two distractors (the full library: benchmarks/diagnose_hidden.py, 84 s)
     d = diagnose_shyshko(make_model_data(ModelRecipe(effects=hidden, seed=5), reference),
-                         starts=STARTS)
+                         starts=STARTS, candidates=[*hidden, "film_yield", "normal_dashpot"])
     assert sorted(s["effect"] for s in d.named_effects) == sorted(hidden), d.rounds
     assert d.gap_after < 1.5 * d.noise
     for effect, values in hidden.items():
