@@ -89,6 +89,9 @@ def compaction(
         "stress (e.g. 0.1); default: the scatter of the measured specimens"),
     workers: int | None = typer.Option(None, "--workers", min=1, help="processes "
                                        "(default: the cores)"),
+    max_effects: int | None = typer.Option(None, "--max-effects", min=1, help="stop after "
+                                           "naming this many effects (default: until none "
+                                           "passes)"),
     quiet: bool = typer.Option(False, "--quiet", help="no progress display"),
 ) -> None:
     """Simulate the mix, map where its curves miss the measured ones, try every candidate
@@ -119,7 +122,7 @@ def compaction(
                f"round), about {seconds / 60:.0f} min at one thread per process "
                "(an estimate good to a factor of two)", err=True)
     d = diagnose_compaction(cfg, meas, seeds, effects or None, trials, measurement_error,
-                            workers, say)
+                            workers, say, max_effects)
     written = write_compaction_diagnosis(d, out, str(config), str(measured))
     for x in d.disagreements:
         typer.echo(f"  misses: {x['description']}")

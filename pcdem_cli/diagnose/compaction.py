@@ -167,7 +167,8 @@ def expected_specimens(seeds: int, candidates: int, trials: int = TRIALS) -> int
 def diagnose_compaction(cfg: MixConfig, measured: list[MeasuredSpecimen], seeds: int = 3,
                         candidates: list[str] | None = None, trials: int = TRIALS,
                         stated_error: float | None = None, workers: int | None = None,
-                        progress=None) -> CompactionDiagnosis:
+                        progress=None, max_effects: int | None = None) -> CompactionDiagnosis:
+    """``max_effects``: stop after naming this many (each round costs whole specimens)."""
     fit_m, held_m = split_measured(measured)
     first = cfg.numerics.seed
     seeds_fit = list(range(first, first + seeds))
@@ -208,6 +209,8 @@ def diagnose_compaction(cfg: MixConfig, measured: list[MeasuredSpecimen], seeds:
         ref = _Reference(with_effects(cfg, effects), effects, res_fit, res_held)
         curves["final"] = {"fit": fit_curves, "heldout": held_curves}
         left = [c for c in left if c.effect != named]
+        if max_effects is not None and len(steps) >= max_effects:
+            break
         if progress:
             progress(f"[diagnose] named {named}; trying the {len(left)} others on what is left")
     return CompactionDiagnosis(cfg.name, fit_m, held_m, seeds_fit, seeds_held, grid,

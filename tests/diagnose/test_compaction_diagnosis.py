@@ -52,8 +52,10 @@ def measured(small_cfg, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def diagnosis(small_cfg, measured):
+    # the first effect only: a second round re-runs capillary with the wall shear on, whose
+    # spring sets a smaller step (+70 s); that round is the slow test below
     return diagnose_compaction(small_cfg, measured[1], seeds=2, candidates=CANDIDATES,
-                               trials=3, workers=2)
+                               trials=3, workers=2, max_effects=1)
 
 
 def test_the_hidden_wall_shear_is_named_and_the_held_out_gap_shrinks(diagnosis):
@@ -69,13 +71,22 @@ def test_the_hidden_wall_shear_is_named_and_the_held_out_gap_shrinks(diagnosis):
     assert rows["capillary"]["decision"].startswith("rejected")
     fitted = rows["wall_adhesion"]["params"]["shear_base_N_per_m3"]
     assert 1e10 < fitted < 1e12  # the hidden 1e11, within the trial grid's resolution
-    # forward selection: wall_adhesion named, then capillary tried on what is left and rejected
+    assert [step["effect"] for step in d.named_effects] == ["wall_adhesion"]
+    assert len(d.rounds) == 1  # max_effects=1
+    # 2 × 2 seeds for the model as configured, then per candidate 3 trials + at most 2
+    # refinements + the held-out half
+    assert 2 * 2 + 2 * (3 + 1 + 1) * 2 <= d.simulated_specimens <= 2 * 2 + 2 * (3 + 2 + 1) * 2
+
+
+@pytest.mark.slow
+def test_forward_selection_tries_the_others_on_what_is_left_and_stops(small_cfg, measured):
+    d = diagnose_compaction(small_cfg, measured[1], seeds=2, candidates=CANDIDATES, trials=3,
+                            workers=2)
     assert [step["effect"] for step in d.named_effects] == ["wall_adhesion"]
     assert len(d.rounds) == 2 and [r["effect"] for r in d.rounds[1]] == ["capillary"]
     assert d.rounds[1][0]["decision"].startswith("rejected")
     assert d.rounds[1][0]["gap_heldout_before"] == pytest.approx(d.gap_after)
-    # 2 × 2 seeds for the model as configured, then per candidate and round 3 trials + at
-    # most 2 refinements + the held-out half: two candidates in round 1, one in round 2
+    # two candidates in round 1, one in round 2
     assert 2 * 2 + 3 * (3 + 1 + 1) * 2 <= d.simulated_specimens <= 2 * 2 + 3 * (3 + 2 + 1) * 2
 
 
