@@ -13,6 +13,7 @@ import pydantic
 import yaml
 
 from ..errors import UserError
+from ..laws import burger as laws_burger
 from ..laws.effects import registry as effect_registry
 from .candidates import TWO_SPHERE
 
@@ -45,5 +46,12 @@ def read_effects(path: Path) -> tuple[dict[str, dict], dict | None]:
             field = ".".join(str(x) for x in err["loc"])
             raise UserError(f"{path}: {where}.{name}.{field}: {err['msg']}") from e
         out[name] = params.model_dump()
-    burger = block.get("burger") if isinstance(block.get("burger"), dict) else None
+    burger = block.get("burger")
+    if burger is not None:  # the Burger values to start from, validated like a config's
+        try:
+            burger = laws_burger.Params.model_validate(burger).model_dump()
+        except pydantic.ValidationError as e:
+            err = e.errors()[0]
+            field = ".".join(str(x) for x in err["loc"])
+            raise UserError(f"{path}: contact.burger.{field}: {err['msg']}") from e
     return out, burger

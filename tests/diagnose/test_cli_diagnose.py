@@ -92,6 +92,8 @@ def _effects_file(tmp_path, text):
     ("effects:\n  lubrication: {viscosity_Pa_s: -1.0}\n",
      "effects.lubrication.viscosity_Pa_s: Input should be greater than 0"),
     ("contact:\n  burger: {}\n", "contact.effects: expected a mapping of effects"),
+    ("contact:\n  burger: {beta: abc}\n  effects: {capillary: {surface_tension_N_per_m: 0.01}}\n",
+     "contact.burger.beta: Input should be a valid number"),
 ])
 def test_bad_effects_files_exit_2_with_one_line(monkeypatch, capsys, tmp_path, text, message):
     code, _, err = pcdem_main(monkeypatch, capsys, *_effects_file(tmp_path, text), "--out",
