@@ -77,7 +77,8 @@ def test_null_control_names_nothing(reference, seed):
 def test_independent_bingham_data_name_the_squeeze_film_and_the_yield_stress(reference):
     d = diagnose_shyshko(reference, starts=STARTS)
     named = [s["effect"] for s in d.named_effects]
-    assert {"lubrication", "paste_yield"} <= set(named), d.rounds
-    assert d.gap_after <= 0.5 * d.gap_before
+    assert named[0] == "lubrication", d.rounds  # the squeeze film closes most of the gap
+    assert "film_yield" in named, d.rounds  # then the yield stress, in the film's form
+    assert d.gap_after <= 0.25 * d.gap_before
     for speed in d.data.speeds():
-        assert d.r2["final"][speed] > d.r2["no effect"][speed] + 0.1, speed
+        assert d.r2["final"][speed] >= 0.95, speed
