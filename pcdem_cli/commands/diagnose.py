@@ -14,6 +14,15 @@ def register(app: typer.Typer) -> None:
     app.add_typer(diagnose_app, name="diagnose")
 
 
+def _echo_rounds(rounds: list[list[dict]], digits: int) -> None:
+    """Every round of the forward selection, a line per candidate."""
+    for k, rows in enumerate(rounds, 1):
+        for r in rows:
+            typer.echo(f"  round {k}: {r['effect']:<19} held-out gap "
+                       f"{r['gap_heldout_before']:.{digits}f} -> "
+                       f"{r['gap_heldout_after']:.{digits}f}  ({r['decision']})")
+
+
 @diagnose_app.command("shyshko")
 def shyshko(
     data: Path | None = typer.Option(
@@ -59,11 +68,7 @@ def shyshko(
     written = write_diagnosis(d, out, label)
     for x in d.disagreements:
         typer.echo(f"  misses: {x['description']}")
-    for k, rows in enumerate(d.rounds, 1):
-        for r in rows:
-            typer.echo(f"  round {k}: {r['effect']:<15} held-out gap "
-                       f"{r['gap_heldout_before']:.4f} -> {r['gap_heldout_after']:.4f}  "
-                       f"({r['decision']})")
+    _echo_rounds(d.rounds, digits=4)
     names = " + ".join(s["effect"] for s in d.named_effects) or "none"
     r2 = ", ".join(f"{s:g}: {d.r2['no effect'][s]:.3f} -> {d.r2['final'][s]:.3f}"
                    for s in d.data.speeds())
@@ -126,11 +131,7 @@ def compaction(
     written = write_compaction_diagnosis(d, out, str(config), str(measured))
     for x in d.disagreements:
         typer.echo(f"  misses: {x['description']}")
-    for k, rows in enumerate(d.rounds, 1):
-        for r in rows:
-            typer.echo(f"  round {k}: {r['effect']:<19} held-out gap "
-                       f"{r['gap_heldout_before']:.3f} -> {r['gap_heldout_after']:.3f}  "
-                       f"({r['decision']})")
+    _echo_rounds(d.rounds, digits=3)
     names = " + ".join(s["effect"] for s in d.named_effects) or "none"
     typer.echo(f"named effects: {names} (held-out gap {d.gap_before:.3f} -> {d.gap_after:.3f};"
                f" {d.simulated_specimens} specimens)\nwrote {out}/" + ", ".join(written))

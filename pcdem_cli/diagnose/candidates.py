@@ -46,11 +46,6 @@ class Candidate:
             {**self.fixed, **fields})
         return np.array([f.coordinate(getattr(params, f.name)) for f in self.fitted])
 
-    def row(self, x) -> np.ndarray:
-        effect = effect_registry.get_effect(self.effect)
-        params = effect.Params.model_validate(self.fields(x))
-        return effect_registry.pack_effects({self.effect: params})
-
     @property
     def lower(self) -> np.ndarray:
         return np.array([f.lower for f in self.fitted])

@@ -33,7 +33,7 @@ from ..measure.press_curve import StressStrain
 from ..protocols.specimen.curves import specimen_curves
 from . import compaction_map as cmap
 from .candidates import Candidate, specimen_candidates
-from .select import decide
+from .select import decide, named_step
 
 TRIALS = 4
 
@@ -199,12 +199,7 @@ def diagnose_compaction(cfg: MixConfig, measured: list[MeasuredSpecimen], seeds:
             break
         fields, res_fit, fit_curves, held_curves, res_held = found[named]
         row = next(r for r in rows if r["effect"] == named)
-        steps.append({**{k: row[k] for k in ("effect", "params", "gap_fit_before",
-                                             "gap_fit_after", "gap_heldout_before",
-                                             "gap_heldout_after")},
-                      "delta_bic": row["score"],
-                      "misses_after": [m["description"] for m in cmap.describe(
-                          cmap.disagreement_map(res_fit, cfg.name))]})
+        steps.append(named_step(row, cmap.describe(cmap.disagreement_map(res_fit, cfg.name))))
         effects = {**ref.effects, named: fields}
         ref = _Reference(with_effects(cfg, effects), effects, res_fit, res_held)
         curves["final"] = {"fit": fit_curves, "heldout": held_curves}

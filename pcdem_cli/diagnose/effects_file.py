@@ -42,16 +42,18 @@ def read_effects(path: Path) -> tuple[dict[str, dict], dict | None]:
         try:
             params = effect_registry.get_effect(name).Params.model_validate(fields or {})
         except pydantic.ValidationError as e:
-            err = e.errors()[0]
-            field = ".".join(str(x) for x in err["loc"])
-            raise UserError(f"{path}: {where}.{name}.{field}: {err['msg']}") from e
+            raise UserError(f"{path}: {where}.{name}.{_first_error(e)}") from e
         out[name] = params.model_dump()
     burger = block.get("burger")
     if burger is not None:  # the Burger values to start from, validated like a config's
         try:
             burger = laws_burger.Params.model_validate(burger).model_dump()
         except pydantic.ValidationError as e:
-            err = e.errors()[0]
-            field = ".".join(str(x) for x in err["loc"])
-            raise UserError(f"{path}: contact.burger.{field}: {err['msg']}") from e
+            raise UserError(f"{path}: contact.burger.{_first_error(e)}") from e
     return out, burger
+
+
+def _first_error(e: pydantic.ValidationError) -> str:
+    """``field: message`` of a validation error's first problem."""
+    err = e.errors()[0]
+    return f"{'.'.join(str(x) for x in err['loc'])}: {err['msg']}"

@@ -27,6 +27,16 @@ MIN_GAP_OVER_NOISE = 1.5
 TIE = 0.02
 
 
+def named_step(row: dict, misses_after: list[dict]) -> dict:
+    """One step of the forward selection (both levels) from the named candidate's row and the
+    residual map after it (``describe``'s rows)."""
+    return {"effect": row["effect"], "params": row["params"],
+            **{k: row[k] for k in ("gap_fit_before", "gap_fit_after", "gap_heldout_before",
+                                   "gap_heldout_after")},
+            "delta_bic": row["score"],
+            "misses_after": [m["description"] for m in misses_after]}
+
+
 def gap(curves, forces) -> float:
     return float(np.mean([np.sqrt(np.mean((c.force_N - f) ** 2)) / np.abs(c.force_N).max()
                           for c, f in zip(curves, forces, strict=True)]))

@@ -21,7 +21,7 @@ from ..errors import UserError
 from ..io.two_sphere_csv import TwoSphereData
 from . import disagreement as dis
 from .candidates import two_sphere_candidates
-from .select import bic, decide, gap
+from .select import bic, decide, gap, named_step
 from .two_sphere_fit import JointFit, fit_base, fit_with, refit_from
 
 
@@ -36,7 +36,7 @@ class Diagnosis:
     candidates: list[dict]  # first round's rows (the law alone + each candidate)
     disagreements: list[dict]
     disagreement_rows: list[dict]
-    named_effects: list[dict]  # the forward selection, in the order added (``_step_row``)
+    named_effects: list[dict]  # the forward selection, in the order added (``select.named_step``)
     final: JointFit  # the law with every named effect
     r2: dict[str, dict[float, float]]  # "no effect" / effect (first round) / "final"
     models: dict  # None (the law alone), effect (first round) or "final" -> speed -> force
@@ -180,25 +180,14 @@ def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
         if named is None:
             break
         current = fits[named]
-        steps.append(_step_row(next(r for r in rows if r["effect"] == named), data,
-                               round_models[named]))
+        misses = dis.describe(dis.disagreement_map(data.curves, round_models[named]))
+        steps.append(named_step(next(r for r in rows if r["effect"] == named), misses))
         left = [c for c in left if c.effect != named]
     models["final"] = split.model(current)
     r2["final"] = _r2(data, models["final"])
     return Diagnosis(data, fit_s, held_s, noise, base, first_fits, rounds[0] if rounds else [],
                      dis.describe(rows_map), rows_map, steps, current, r2, models, rounds,
                      split.gaps(models["final"])[1], setup)
-
-
-def _step_row(row: dict, data: TwoSphereData, model) -> dict:
-    """One named effect of the sequence: its values, the gaps before and after it, ΔBIC, and
-    the residual map after it in words."""
-    misses = dis.describe(dis.disagreement_map(data.curves, model))
-    return {"effect": row["effect"], "params": row["params"],
-            **{k: row[k] for k in ("gap_fit_before", "gap_fit_after", "gap_heldout_before",
-                                   "gap_heldout_after")},
-            "delta_bic": row["score"],
-            "misses_after": [m["description"] for m in misses]}
 
 
 def _r2(data: TwoSphereData, model: dict[float, np.ndarray]) -> dict[float, float]:
