@@ -319,7 +319,7 @@ def test_a_killed_sweep_worker_fails_its_task_only_and_the_rerun_retries_it(tmp_
     outcome = result["outcome"]
     assert (outcome.ran, outcome.failed) == (3, 1)
     errors = sorted(out.glob("variants/*/specimens/seed_1/error.json"))
-    assert len(errors) == 1 and "worker process running this specimen died" in \
+    assert len(errors) == 1 and "worker process running this task died" in \
         errors[0].read_text()
     again = run_sweep(slow_sweep, out, workers=2, quiet=True)
     assert (again.skipped, again.ran, again.failed) == (2, 1, 0)

@@ -15,18 +15,26 @@ PAIR = Pair(4.0e-3, 0.3e-3, 4.0e-3, 0.3e-3)  # two 8 mm aggregates, 0.3 mm paste
 K_PRINTED = 1000.0  # Table 3
 
 
-def fig9(out: Path) -> None:
+FIG9_FILE, RECOVERY_FILE = "laws_fig9.png", "laws_kv_vs_burger.png"
+#: the recovery test: 1 mN held for T_REMOVED_S, then removed, to T_END_S
+FORCE_N, T_REMOVED_S, T_END_S, DT_S = 1.0e-3, 2.0, 8.0, 2.0e-3
+
+
+def fig9(out: Path) -> Path:
     """Fig. 9 setting (α = 0, ψ = 0.5, β = 0.8): press-speed loading, then fast separation."""
     cfg = ContactConfig(scaling_K=K_PRINTED, burger={"alpha": 0.0, "psi": 0.5, "beta": 0.8})
     t, u = linear_ramps([(0.0, 0.0), (1.2, 0.4e-3), (1.3, -0.1e-3)], 1.0e-4)
     rec = run_overlap_history(cfg, PAIR, t, u)
-    plot_contact(rec, out / "laws_fig9.png", "Burger law, α = 0, ψ = 0.5, β = 0.8 (paper Fig. 9)")
+    path = out / FIG9_FILE
+    plot_contact(rec, path, "Burger law, α = 0, ψ = 0.5, β = 0.8 (paper Fig. 9)")
+    return path
 
 
-def recovery(out: Path) -> None:
-    t = np.arange(0.0, 8.0 + 1e-9, 2.0e-3)
-    f = np.where(t <= 2.0, 1.0e-3, 0.0)
-    records = {
+def recovery_records() -> dict:
+    """§4.3.1's test: a force held, then removed; Kelvin-Voigt beside the Burger law."""
+    t = np.arange(0.0, T_END_S + 1e-9, DT_S)
+    f = np.where(t <= T_REMOVED_S, FORCE_N, 0.0)
+    return {
         "Kelvin-Voigt": run_force_history(
             ContactConfig(scaling_K=K_PRINTED, law="kelvin_voigt"), PAIR, t, f),
         "Burger, α = 0.3": run_force_history(
@@ -34,7 +42,12 @@ def recovery(out: Path) -> None:
         "Burger, α = 0 (Table 2)": run_force_history(ContactConfig(scaling_K=K_PRINTED),
                                                      PAIR, t, f),
     }
-    plot_recovery(records, 2.0, out / "laws_kv_vs_burger.png")
+
+
+def recovery(out: Path, records: dict | None = None) -> Path:
+    path = out / RECOVERY_FILE
+    plot_recovery(records or recovery_records(), T_REMOVED_S, path)
+    return path
 
 
 def main(argv: list[str]) -> None:

@@ -85,9 +85,12 @@ class FitResult:
 def start_points(start: dict, starts: int, seed: int = 0) -> list[np.ndarray]:
     """``start`` (clipped into the bounds) and a seeded Latin hypercube of ``starts`` − 1
     more: the multi-start of every Burger fit."""
-    spread = qmc.scale(qmc.LatinHypercube(len(NAMES), seed=seed).random(max(starts - 1, 0)),
+    first = np.clip(to_vector(start), LOWER, UPPER)
+    if starts <= 1:  # scipy's scale refuses an empty sample
+        return [first]
+    spread = qmc.scale(qmc.LatinHypercube(len(NAMES), seed=seed).random(starts - 1),
                        LOWER, UPPER)
-    return [np.clip(to_vector(start), LOWER, UPPER), *spread]
+    return [first, *spread]
 
 
 def fit_curve(

@@ -40,9 +40,27 @@ DONE, FAILED, MISSING = "done", "failed", "missing"
 
 @dataclass(frozen=True, eq=False)  # hashed by identity: one task, one entry
 class Task:
+    """One specimen of one variant. ``execute`` runs anything with a ``folder`` (where its
+    outputs, ``error.json`` and ``interrupted.json`` go), ``slots`` (the cores it takes) and a
+    ``submit(executor)`` whose function records its own failures and returns DONE or FAILED,
+    as ``run_task`` does."""
+
     variant_dir: Path
     config: dict  # the resolved config (plain data: travels to any worker)
     seed: int
+    threads: int = 1  # Numba threads of the specimen (the results do not depend on them)
+
+    @property
+    def folder(self) -> Path:
+        return specimen_dir(self.variant_dir, self.seed)
+
+    @property
+    def slots(self) -> int:
+        return self.threads
+
+    def submit(self, executor):
+        return executor.submit(run_task, self.config, self.seed, str(self.variant_dir),
+                               self.threads)
 
 
 def specimen_status(variant_dir: Path, seed: int) -> str:
@@ -57,9 +75,10 @@ def read_error(variant_dir: Path, seed: int) -> str:
     return json.loads(path.read_text(encoding="utf-8"))["error"] if path.is_file() else ""
 
 
-def run_task(config: dict, seed: int, variant_dir: str) -> str:
-    """Worker side: one specimen, one Numba thread. A failed run is recorded, not raised."""
-    numba.set_num_threads(1)
+def run_task(config: dict, seed: int, variant_dir: str, threads: int = 1) -> str:
+    """Worker side: one specimen on ``threads`` Numba threads (one unless the task takes
+    several slots). A failed run is recorded, not raised."""
+    numba.set_num_threads(max(1, min(threads, numba.config.NUMBA_NUM_THREADS)))
     out = specimen_dir(Path(variant_dir), seed)
     if out.exists():  # what an interrupted or failed attempt left
         shutil.rmtree(out)
@@ -68,21 +87,27 @@ def run_task(config: dict, seed: int, variant_dir: str) -> str:
                      str(Path(variant_dir) / CONFIG_FILE))
         return DONE
     except EngineHealthError as err:
-        _record_failure(out, seed, "the run stopped: " + "; ".join(err.lines), "")
+        record_failure(out, "the run stopped: " + "; ".join(err.lines), "", seed=seed)
     except Exception as err:  # noqa: BLE001 - one variant's crash must not stop the others
-        _record_failure(out, seed, f"{type(err).__name__}: {err}", traceback.format_exc())
+        record_failure(out, f"{type(err).__name__}: {err}", traceback.format_exc(), seed=seed)
     except KeyboardInterrupt as err:  # a signal: what was recorded is closed; say so, go on
-        out.mkdir(parents=True, exist_ok=True)
-        (out / INTERRUPTED_FILE).write_text(json.dumps({"seed": seed, "signal": str(err)})
-                                            + "\n", encoding="utf-8")
+        record_interrupted(out, err, seed=seed)
         raise
     return FAILED
 
 
-def _record_failure(out: Path, seed: int, message: str, trace: str) -> None:
+def record_failure(out: Path, message: str, trace: str, **identity) -> None:
+    """``error.json`` in ``out``: the task failed (``identity``: e.g. its seed)."""
     out.mkdir(parents=True, exist_ok=True)
-    text = json.dumps({"seed": seed, "error": message, "traceback": trace}, indent=2)
+    text = json.dumps({**identity, "error": message, "traceback": trace}, indent=2)
     (out / ERROR_FILE).write_text(text + "\n", encoding="utf-8")
+
+
+def record_interrupted(out: Path, err: BaseException, **identity) -> None:
+    """``interrupted.json`` in ``out``: a signal stopped the task; it is run again."""
+    out.mkdir(parents=True, exist_ok=True)
+    (out / INTERRUPTED_FILE).write_text(json.dumps({**identity, "signal": str(err)}) + "\n",
+                                        encoding="utf-8")
 
 
 @dataclass
@@ -136,22 +161,19 @@ def open_pool(workers: int, dask: str | None = None):
             cluster.close()
 
 
-def _submit(pool: Pool, task: Task):
-    return pool.executor.submit(run_task, task.config, task.seed, str(task.variant_dir))
-
-
-def execute(tasks: list[Task], pool: Pool, on_update=None) -> dict[Task, str]:
-    """Run every task; returns its status. At most ``pool.slots`` tasks are submitted at a
-    time, so on an interruption nothing waits in a queue: the running ones stop, the rest
+def execute(tasks: list, pool: Pool, on_update=None) -> dict:
+    """Run every task; returns its status. Tasks are submitted in order while their slots fit
+    in ``pool.slots`` (a task of several slots waits until they are free; it takes at most
+    all), so on an interruption nothing waits in a queue: the running ones stop, the rest
     never start (the KeyboardInterrupt is re-raised)."""
     waiting = list(reversed(tasks))  # the next task is popped from the end
     in_flight: dict = {}
     status: dict[Task, str] = {}
     try:
         while waiting or in_flight:
-            while waiting and len(in_flight) < pool.slots:
+            while waiting and _used(in_flight) + _slots(waiting[-1], pool) <= pool.slots:
                 task = waiting.pop()
-                in_flight[_submit(pool, task)] = task
+                in_flight[task.submit(pool.executor)] = task
             finished, _ = wait(in_flight, return_when=FIRST_COMPLETED)
             if pool.restart is not None and any(_broke(f) for f in finished):
                 wait(in_flight)  # every future of a broken pool ends at once
@@ -179,25 +201,42 @@ def execute(tasks: list[Task], pool: Pool, on_update=None) -> dict[Task, str]:
     return status
 
 
+def _slots(task, pool: Pool) -> int:
+    return min(getattr(task, "slots", 1), pool.slots)
+
+
+def _used(in_flight: dict) -> int:
+    return sum(getattr(t, "slots", 1) for t in in_flight.values())
+
+
+def run_tasks(tasks: list, workers: int, dask: str | None, progress=None, pool=None) -> dict:
+    """``execute`` on ``pool``, or on a pool opened for it (``open_pool``); ``progress``
+    (``start(pool)``, then called as ``on_update``) sees the pool it runs on."""
+    if pool is not None:
+        return execute(tasks, pool, progress)
+    with open_pool(workers, dask) as opened:
+        if progress is not None:
+            progress.start(opened)
+        return execute(tasks, opened, progress)
+
+
 def _broke(future) -> bool:
     return future.done() and isinstance(future.exception(), BrokenProcessPool)
 
 
-def _was_interrupted(task: Task) -> bool:
-    return (specimen_dir(task.variant_dir, task.seed) / INTERRUPTED_FILE).is_file()
+def _was_interrupted(task) -> bool:
+    return (task.folder / INTERRUPTED_FILE).is_file()
 
 
-def _worker_died(task: Task) -> str:
-    _record_failure(specimen_dir(task.variant_dir, task.seed), task.seed,
-                    "the worker process running this specimen died (killed by a signal, or "
-                    "out of memory)", "")
+def _worker_died(task) -> str:
+    record_failure(task.folder, "the worker process running this task died (killed by a "
+                   "signal, or out of memory)", "")
     return FAILED
 
 
-def _outcome(future, task: Task) -> str:
+def _outcome(future, task) -> str:
     try:
         return future.result()
     except Exception as err:  # noqa: BLE001 - the worker process itself died (Dask)
-        _record_failure(specimen_dir(task.variant_dir, task.seed), task.seed,
-                        f"the worker died: {type(err).__name__}: {err}", "")
+        record_failure(task.folder, f"the worker died: {type(err).__name__}: {err}", "")
         return FAILED

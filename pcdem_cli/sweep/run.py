@@ -26,9 +26,8 @@ from .execute import (
     DONE,
     FAILED,
     Task,
-    execute,
-    open_pool,
     require_dask,
+    run_tasks,
     specimen_status,
 )
 from .plots import plot_sweep
@@ -83,9 +82,9 @@ def run_sweep(spec_path: Path, out_dir: Path, workers: int, dask: str | None = N
     title = spec.name or spec_path.stem
     status = {}
     if tasks:
-        progress = None if quiet else _SweepProgress(total, total - len(tasks))
+        progress = None if quiet else TaskProgress("sweep", total, total - len(tasks))
         try:
-            status = _execute(tasks, pool, workers, dask, progress)
+            status = run_tasks(tasks, workers, dask, progress, pool)
         except KeyboardInterrupt as err:
             rows = seed_rows(spec, variants, vdir)
             write_tables(out_dir, spec, rows, title)
@@ -109,15 +108,6 @@ class SweepInterrupted(Exception):
         super().__init__(f"interrupted by {self.signal.name}: {done} of {total} specimens "
                          "finished (sweep.csv lists them); run the same command again to "
                          "continue")
-
-
-def _execute(tasks, pool, workers, dask, progress):
-    if pool is not None:
-        return execute(tasks, pool, progress)
-    with open_pool(workers, dask) as opened:
-        if progress is not None:
-            progress.start(opened)
-        return execute(tasks, opened, progress)
 
 
 def _prepare_folders(spec_path: Path, spec: SweepSpec, variants: list[Variant],
@@ -149,13 +139,20 @@ def finish(out_dir: Path, spec: SweepSpec, variants: list[Variant], title: str) 
     and figures."""
     vdir = out_dir / VARIANTS
     for v in variants:
-        done = [s for s in v.seeds(spec.seeds) if specimen_status(vdir / v.name, s) == DONE]
-        if done and _reported_seeds(vdir / v.name) != done:
-            link_specimens(vdir / v.name, done)
-            write_report(vdir / v.name)
+        report_variant(vdir / v.name, v.seeds(spec.seeds))
     rows = seed_rows(spec, variants, vdir)
     written = write_tables(out_dir, spec, rows, title)
     return written + plot_sweep(out_dir, spec, variant_rows(spec, rows), vdir)
+
+
+def report_variant(variant_dir: Path, seeds: list[int]) -> list[int]:
+    """The run report of a variant folder over its finished ``seeds``, rewritten only when
+    they changed since the last one; returns the finished seeds."""
+    done = [s for s in seeds if specimen_status(variant_dir, s) == DONE]
+    if done and _reported_seeds(variant_dir) != done:
+        link_specimens(variant_dir, done)
+        write_report(variant_dir)
+    return done
 
 
 def _reported_seeds(variant_dir: Path):
@@ -165,17 +162,20 @@ def _reported_seeds(variant_dir: Path):
     return json.loads(path.read_text(encoding="utf-8")).get("seeds")
 
 
-class _SweepProgress:
-    """One line over the specimens of the sweep: done / failed / running, ETA."""
+class TaskProgress:
+    """One line over the tasks of the work (``label``: sweep, paper): done / failed /
+    running, ETA."""
 
-    def __init__(self, total: int, skipped: int):
+    def __init__(self, label: str, total: int, skipped: int, noun: str = "specimen(s)"):
+        self.label, self.noun = label, noun
         self.total, self.skipped, self.slots = total, skipped, 1
-        self.line = Progress("sweep", interval_s=1.0)
+        self.line = Progress(label, interval_s=1.0)
 
     def start(self, pool) -> None:
         self.slots = pool.slots
-        self.line.stream.write(f"[sweep] {self.total - self.skipped} specimen(s) to run on "
-                               f"{pool.description}; {self.skipped} already finished\n")
+        self.line.stream.write(f"[{self.label}] {self.total - self.skipped} {self.noun} to "
+                               f"run on {pool.description}; {self.skipped} already "
+                               "finished\n")
 
     def __call__(self, status: dict, n_tasks: int) -> None:
         finished = len(status)

@@ -79,3 +79,13 @@ def test_command_writes_every_output(tmp_path):
         assert (tmp_path / name).stat().st_size > 100
     for name in ("curves.png", "r2.png"):
         assert (tmp_path / name).stat().st_size > 20_000
+
+
+def test_one_start_is_the_given_start_alone():
+    # --starts 1 (allowed by the commands) used to end in scipy's "zero-size array" error
+    from pcdem_cli.calibrate.burger_fit import start_points, to_vector
+
+    points = start_points(TABLE2, 1)
+    assert len(points) == 1
+    np.testing.assert_allclose(points[0], to_vector(TABLE2))
+    assert len(start_points(TABLE2, 4)) == 4

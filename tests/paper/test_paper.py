@@ -1,0 +1,172 @@
+"""`pcdem paper` on a tiny configuration: every section, the JSON keys, the verdicts in the
+report's words, a rerun that runs nothing, a rerun after a lost specimen that runs only it, and
+one-line errors (exit 2) before anything runs."""
+
+import json
+import re
+import shutil
+from concurrent.futures import ThreadPoolExecutor
+
+import pytest
+
+from pcdem_cli.paper.mixes import MIXES
+from pcdem_cli.paper.run import PaperInterrupted, makespan_s, run_paper
+from pcdem_cli.paper.sections import SECTIONS
+from pcdem_cli.paper.sections.deviations import DEVIATIONS
+from pcdem_cli.paper.tasks import wide_mixes
+from pcdem_cli.sweep.execute import Pool
+from tests.conftest import ROOT, pcdem_main
+
+MIX_KEYS = {"mass_kg", "initial_porosity", "final_porosity", "strain_at_stop", "n_specimens"}
+VERDICT = re.compile(r"^(agrees|not published|not run|differs( by |: ).+)$")
+
+
+def inline_pool() -> Pool:
+    """The tasks in this process, one at a time: the test can narrow the diagnosis."""
+    return Pool(ThreadPoolExecutor(max_workers=1), 1, "this process")
+
+
+@pytest.fixture(scope="module")
+def paper(tiny_configs, thin_two_sphere, tmp_path_factory):
+    """The quick paper of the tiny mixes; the diagnosis tries one candidate only (the whole
+    list is the diagnosis's own tests' business, and costs a minute)."""
+    from pcdem_cli.diagnose import shyshko
+
+    out = tmp_path_factory.mktemp("paper") / "out"
+    lines = []
+    with pytest.MonkeyPatch.context() as mp:
+        full = shyshko.diagnose_shyshko
+        mp.setattr(shyshko, "diagnose_shyshko",
+                   lambda *a, **k: full(*a, **k, candidates=["lubrication"]))
+        outcome = run_paper(out, tiny_configs, True, 1, data=thin_two_sphere, quiet=True,
+                            pool=inline_pool(), echo=lines.append)
+    return out, outcome, lines
+
+
+def test_every_section_and_the_json_keys(paper):
+    out, outcome, lines = paper
+    assert outcome.failed == [] and outcome.ran == outcome.tasks == len(MIXES) + 1
+    assert lines[0].startswith(f"[paper] {len(MIXES) + 1} of {len(MIXES) + 1} task(s) to run "
+                               f"({len(MIXES)} specimen(s), two-sphere calibration and "
+                               "diagnosis): estimated ")
+    report = (out / "report.md").read_text(encoding="utf-8")
+    for k, section in enumerate(SECTIONS, 1):
+        assert f"\n## {k}. {section.TITLE}\n" in report
+    data = json.loads((out / "paper.json").read_text(encoding="utf-8"))
+    assert {"alpha_eq", "r2", "mixes", "verdicts", "versions", "configs"} <= set(data)
+    assert set(data["mixes"]) == {f"{m.key} small" for m in MIXES}
+    for name, row in data["mixes"].items():
+        assert MIX_KEYS <= set(row), name
+        assert row["n_specimens"] == 1 and 0.0 < row["final_porosity"] < row["initial_porosity"]
+    assert set(data["alpha_eq"]) == set(data["mixes"])
+    assert {"paper", "law_alone", "with_named_effects"} <= set(data["r2"])
+    assert data["r2"]["paper"]["200"] == 0.975
+    assert all(VERDICT.match(v["verdict"]) for v in data["verdicts"]), data["verdicts"]
+    # the limestone α_eq agrees with Table 3; the glass ones differ, as Table 3's slip makes them
+    by_item = {v["item"]: v["verdict"] for v in data["verdicts"]}
+    assert by_item["α_eq Ca029 small"] == "agrees"
+    assert by_item["α_eq G022 small"].startswith("differs by -0.00")
+    assert by_item["α_eq G022 small with 2640 kg/m³ cores"] == "agrees"
+    for figure in ("glass_curves.png", "limestone_mean_curves.png", "laws_fig9.png"):
+        assert (out / "figures" / figure).is_file()
+        assert f"figures/{figure}" in report
+
+
+def test_a_rerun_runs_nothing_and_writes_the_same_verdicts(paper, tiny_configs,
+                                                           thin_two_sphere):
+    out, _, _ = paper
+    before = json.loads((out / "paper.json").read_text(encoding="utf-8"))["verdicts"]
+    again = run_paper(out, tiny_configs, True, 1, data=thin_two_sphere, quiet=True,
+                      pool=inline_pool(), echo=lambda line: None)
+    assert (again.ran, again.skipped) == (0, len(MIXES) + 1)
+    assert json.loads((out / "paper.json").read_text(encoding="utf-8"))["verdicts"] == before
+
+
+def test_a_lost_specimen_is_all_a_rerun_runs(paper, tiny_configs, thin_two_sphere, tmp_path):
+    out = tmp_path / "copy"
+    shutil.copytree(paper[0], out)
+    (out / "mixes" / "G017" / "specimens" / "seed_1" / "summary.json").unlink()
+    kept = (out / "two_sphere" / "diagnosis" / "diagnosis.json").stat().st_mtime_ns
+    again = run_paper(out, tiny_configs, True, 1, data=thin_two_sphere, quiet=True,
+                      pool=inline_pool(), echo=lambda line: None)
+    assert (again.ran, again.skipped) == (1, len(MIXES))
+    assert (out / "two_sphere" / "diagnosis" / "diagnosis.json").stat().st_mtime_ns == kept
+    assert "G017 small" in json.loads((out / "paper.json").read_text())["mixes"]
+
+
+class _Interrupting:
+    """An executor whose first task is interrupted (Ctrl-C while it is submitted)."""
+
+    def submit(self, fn, *args):
+        raise KeyboardInterrupt
+
+
+def test_an_interrupted_run_says_what_is_kept_and_a_rerun_finishes_it(paper, tiny_configs,
+                                                                      thin_two_sphere,
+                                                                      tmp_path):
+    out = tmp_path / "copy"
+    shutil.copytree(paper[0], out)
+    (out / "mixes" / "G015" / "specimens" / "seed_1" / "summary.json").unlink()
+    with pytest.raises(PaperInterrupted) as stop:
+        run_paper(out, tiny_configs, True, 1, data=thin_two_sphere, quiet=True,
+                  pool=Pool(_Interrupting(), 1, "interrupting"), echo=lambda line: None)
+    assert (stop.value.done, stop.value.total) == (len(MIXES), len(MIXES) + 1)
+    assert str(stop.value) == (f"interrupted by SIGINT: {len(MIXES)} of {len(MIXES) + 1} "
+                               "tasks finished (each in its folder); run the same command "
+                               "again to finish the rest")
+    again = run_paper(out, tiny_configs, True, 1, data=thin_two_sphere, quiet=True,
+                      pool=inline_pool(), echo=lambda line: None)
+    assert (again.ran, again.skipped, again.failed) == (1, len(MIXES), [])
+
+
+def test_a_folder_of_another_mode_or_changed_configs_exits_2(paper, tiny_configs, tmp_path,
+                                                             monkeypatch, capsys):
+    out = paper[0]
+    code, _, err = pcdem_main(monkeypatch, capsys, "paper", "--out", out, "--configs",
+                              tiny_configs, "--quiet")
+    assert code == 2 and err == [f"{out}: holds --quick; rerun it the same way to finish it, "
+                                 "or give another --out"]
+    changed = tmp_path / "configs"
+    shutil.copytree(tiny_configs, changed)
+    path = changed / "G020.yaml"
+    path.write_text(path.read_text() + "contact: {scaling_K: 2.0e5}\n")
+    code, _, err = pcdem_main(monkeypatch, capsys, "paper", "--quick", "--out", out,
+                              "--configs", changed, "--two-sphere-data", "/nonexistent.csv")
+    assert code == 2 and err == ["--two-sphere-data /nonexistent.csv: not found (a two-sphere "
+                                 "CSV or a folder of them)"]
+
+
+def test_a_missing_mix_config_exits_2_before_anything_runs(tmp_path, monkeypatch, capsys):
+    out = tmp_path / "out"
+    code, _, err = pcdem_main(monkeypatch, capsys, "paper", "--quick", "--out", out,
+                              "--configs", tmp_path)
+    assert code == 2 and len(err) == 1
+    assert err[0].startswith(f"{tmp_path / 'G015.yaml'}: not found; pcdem paper reads the six")
+    assert not out.exists()
+
+
+def test_every_deviation_names_tests_that_exist():
+    for d in DEVIATIONS:
+        assert d.tests, d.what
+        for node in d.tests:
+            path, name = node.split("::")
+            text = (ROOT / path).read_text(encoding="utf-8")
+            assert re.search(rf"^def {name}\(", text, re.M), node
+
+
+@pytest.mark.parametrize(("costs", "slots", "expected"), [
+    ([5.0, 1.0, 1.0, 1.0], 2, 5.0),  # the long one alone on a core
+    ([3.0, 3.0, 2.0, 2.0, 2.0], 2, 7.0),  # longest first: 3+2+2 | 3+2
+    ([1.0, 2.0], 1, 3.0),
+    ([], 4, 0.0),
+])
+def test_the_estimate_starts_the_longest_first(costs, slots, expected):
+    assert makespan_s(costs, slots) == pytest.approx(expected)
+
+
+def test_a_specimen_longer_than_a_workers_share_takes_every_core():
+    cost = {"Ca029": 800.0, "Cb029": 160.0, "G022": 60.0}
+    one = {k: 1 for k in cost}
+    assert wide_mixes(cost, one, 2) == {"Ca029"}  # 800 > 1020 / 2
+    assert wide_mixes(cost, {**one, "G022": 20}, 2) == set()  # 800 < 2160 / 2
+    assert wide_mixes(cost, one, 1) == set()
