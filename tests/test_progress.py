@@ -46,3 +46,15 @@ def test_a_log_file_gets_a_line_every_log_interval_and_the_end_of_each_stage(mon
     # the first update, then one every 10 s (11, 21, ..., 51), then the end
     assert len(lines) == 1 + 5 + 1
     assert "100.0 %" in lines[-1] and "\r" not in out.getvalue()
+
+
+def test_task_progress_weighs_the_fraction_by_the_estimated_costs(capsys):
+    from pcdem_cli.sweep.run import TaskProgress
+
+    long, short = object(), object()
+    progress = TaskProgress("paper", 3, 1, "task(s)", costs={long: 9.0, short: 1.0})
+    progress({short: "done"}, 2)
+    assert "[paper]  10.0 %  done 2/3  failed 0  running 1" in capsys.readouterr().err
+    counted = TaskProgress("sweep", 2, 0)
+    counted({short: "done"}, 2)
+    assert "[sweep]  50.0 %  done 1/2" in capsys.readouterr().err

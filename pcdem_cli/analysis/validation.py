@@ -9,7 +9,7 @@ rest ≤ 1 mm, the plate meets the pre-load once the rough struck-off top is sea
 ≥ 0.15, ACI 522R-10's lower end, beside the mix's design void content). The cross-mix facts
 (limestone 9-20 needing less pressure than 5-12 in the final stretch, §3.2; the small
 influence of P/A on the glass mixes, §6.2) compare runs: ``compare_final_stretch`` serves them
-(benchmarks/validate_paper.py).
+(``pcdem paper``).
 """
 
 import numpy as np

@@ -16,7 +16,7 @@ from ..errors import UserError
 from ..interrupt import Interrupted, interrupted
 from ..progress import format_seconds
 from ..provenance import versions
-from ..sweep.execute import FAILED, read_error, require_dask, run_tasks
+from ..sweep.execute import FAILED, Task, read_error, require_dask, run_tasks
 from ..sweep.run import TaskProgress, report_variant
 from .context import PaperContext
 from .mixes import MixRun, load_mixes
@@ -73,9 +73,9 @@ def run_paper(out: Path, configs: Path, quick: bool, workers: int, dask: str | N
     mixes, planned = plan(out, configs, quick, data, workers)
     todo = [p for p in planned if not is_done(p.task)]
     costs = [p.cost_s for p in todo]
-    wide = [p.cost_s for p in todo if getattr(p.task, "slots", 1) > 1]  # they run alone, first
+    wide = [p.cost_s for p in todo if p.task.slots > 1]  # they run alone, first
     estimate = sum(wide) / workers + makespan_s(
-        [p.cost_s for p in todo if getattr(p.task, "slots", 1) == 1], workers)
+        [p.cost_s for p in todo if p.task.slots == 1], workers)
     echo(f"[paper] {len(todo)} of {len(planned)} task(s) to run ({_what(todo)}): estimated "
          f"{format_seconds(sum(costs))} of one core, about {format_seconds(estimate)} on "
          f"{workers} worker(s) (good to a factor of two)")
@@ -84,8 +84,9 @@ def run_paper(out: Path, configs: Path, quick: bool, workers: int, dask: str | N
     prepare_mix_folders(out, mixes)
     status = {}
     if todo:
-        progress = None if quiet else TaskProgress("paper", len(planned),
-                                                   len(planned) - len(todo), "task(s)")
+        progress = None if quiet else TaskProgress(
+            "paper", len(planned), len(planned) - len(todo), "task(s)",
+            costs={p.task: p.cost_s for p in todo})
         try:
             status = run_tasks([p.task for p in todo], workers, dask, progress, pool)
         except KeyboardInterrupt as err:
@@ -105,14 +106,14 @@ def run_paper(out: Path, configs: Path, quick: bool, workers: int, dask: str | N
 
 
 def _what(todo: list[PlannedTask]) -> str:
-    specimens = sum(hasattr(p.task, "seed") for p in todo)
-    others = [p.task.label for p in todo if not hasattr(p.task, "seed")]
+    specimens = sum(isinstance(p.task, Task) for p in todo)
+    others = [p.task.label for p in todo if not isinstance(p.task, Task)]
     return ", ".join([f"{specimens} specimen(s)"] + others)
 
 
 def _failure_line(p: PlannedTask) -> str:
     task = p.task
-    if hasattr(task, "seed"):
+    if isinstance(task, Task):
         error = read_error(task.variant_dir, task.seed)
         return f"{task.variant_dir.name} seed {task.seed}: {error}"
     error = task.folder / "error.json"

@@ -15,6 +15,7 @@ from ..analysis.validation import (
     slope_ratio,
 )
 from ..measure.press_curve import StressStrain, strain_at_stress, stress_at_strain
+from ..mix.population import build_population
 from ..units import MPA
 from .context import PaperContext
 from .verdicts import NOT_RUN, holds, verdict_row
@@ -42,21 +43,30 @@ def mix_data(ctx: PaperContext, keys) -> dict:
     return out
 
 
+COLUMNS = ("mass (kg)", "initial porosity", "settlement at rest (mm)",
+           "plate travel to the pre-load (mm)", "final porosity", "design void content",
+           "strain at stop", "stop")
+
+
 def table_rows(ctx: PaperContext, keys) -> list[dict]:
+    """Mean ± s.d. over each mix's specimens; the design void content (1 − aggregate − paste
+    per m³ of Table 1) is what a fully consolidated specimen would keep."""
     rows = []
     for key in keys:
         m, s = ctx.mix(key), ctx.summary(key)
         if s is None:
-            rows.append({"mix": m.config.name, "specimens": f"0 of {len(m.seeds)}"} |
-                        dict.fromkeys(("mass (kg)", "initial porosity", "settlement at rest (mm)",
-                                       "final porosity", "strain at stop", "stop"), "–"))
+            rows.append({"mix": m.config.name, "specimens": f"0 of {len(m.seeds)}"}
+                        | dict.fromkeys(COLUMNS, "–"))
             continue
+        pop = build_population(m.config)
+        design = 1.0 - pop.aggregate_volume_per_m3 - pop.paste_volume_per_m3
         rows.append({"mix": m.config.name, "specimens": f"{len(s['seeds'])} of {len(m.seeds)}",
-                     "mass (kg)": _ms(s, "specimen_mass_kg", ".3f"),
-                     "initial porosity": _ms(s, "initial_porosity", ".3f"),
-                     "settlement at rest (mm)": _ms(s, "settlement_at_rest_mm", ".2f"),
-                     "final porosity": _ms(s, "final_porosity", ".3f"),
-                     "strain at stop": f"{s['final_strain']:.3f}", "stop": s["stop_reason"]})
+                     COLUMNS[0]: _ms(s, "specimen_mass_kg", ".3f"),
+                     COLUMNS[1]: _ms(s, "initial_porosity", ".3f"),
+                     COLUMNS[2]: _ms(s, "settlement_at_rest_mm", ".2f"),
+                     COLUMNS[3]: _ms(s, "plate_travel_to_preload_mm", ".1f"),
+                     COLUMNS[4]: _ms(s, "final_porosity", ".3f"), COLUMNS[5]: f"{design:.3f}",
+                     COLUMNS[6]: f"{s['final_strain']:.3f}", COLUMNS[7]: s["stop_reason"]})
     return rows
 
 

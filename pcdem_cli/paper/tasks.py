@@ -35,6 +35,7 @@ class TwoSphereTask:
     data: str | None
     starts: TwoSphereStarts
     label = "two-sphere calibration and diagnosis"
+    slots = 1
 
     def submit(self, executor):
         return executor.submit(run_two_sphere, str(self.folder), self.data, self.starts)
@@ -53,6 +54,7 @@ class ConvergenceTask:
     config: dict
     config_path: str
     label = "convergence check"
+    slots = 1
 
     def submit(self, executor):
         return executor.submit(run_convergence, str(self.folder), self.config, self.config_path)

@@ -171,7 +171,7 @@ def execute(tasks: list, pool: Pool, on_update=None) -> dict:
     status: dict[Task, str] = {}
     try:
         while waiting or in_flight:
-            while waiting and _used(in_flight) + _slots(waiting[-1], pool) <= pool.slots:
+            while waiting and _used(in_flight, pool) + _slots(waiting[-1], pool) <= pool.slots:
                 task = waiting.pop()
                 in_flight[task.submit(pool.executor)] = task
             finished, _ = wait(in_flight, return_when=FIRST_COMPLETED)
@@ -202,11 +202,11 @@ def execute(tasks: list, pool: Pool, on_update=None) -> dict:
 
 
 def _slots(task, pool: Pool) -> int:
-    return min(getattr(task, "slots", 1), pool.slots)
+    return min(task.slots, pool.slots)
 
 
-def _used(in_flight: dict) -> int:
-    return sum(getattr(t, "slots", 1) for t in in_flight.values())
+def _used(in_flight: dict, pool: Pool) -> int:
+    return sum(_slots(t, pool) for t in in_flight.values())
 
 
 def run_tasks(tasks: list, workers: int, dask: str | None, progress=None, pool=None) -> dict:

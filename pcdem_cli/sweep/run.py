@@ -164,10 +164,12 @@ def _reported_seeds(variant_dir: Path):
 
 class TaskProgress:
     """One line over the tasks of the work (``label``: sweep, paper): done / failed /
-    running, ETA."""
+    running, ETA. ``costs`` ({task: estimated seconds}) weighs the fraction done, so a few
+    long tasks among many short ones do not throw the ETA off (default: tasks count alike)."""
 
-    def __init__(self, label: str, total: int, skipped: int, noun: str = "specimen(s)"):
-        self.label, self.noun = label, noun
+    def __init__(self, label: str, total: int, skipped: int, noun: str = "specimen(s)",
+                 costs: dict | None = None):
+        self.label, self.noun, self.costs = label, noun, costs
         self.total, self.skipped, self.slots = total, skipped, 1
         self.line = Progress(label, interval_s=1.0)
 
@@ -181,7 +183,10 @@ class TaskProgress:
         finished = len(status)
         failed = sum(s == FAILED for s in status.values())
         running = min(self.slots, n_tasks - finished)
-        self.line.update(finished / n_tasks, done=f"{self.skipped + finished}/{self.total}",
+        fraction = finished / n_tasks
+        if self.costs:
+            fraction = sum(self.costs[t] for t in status) / sum(self.costs.values())
+        self.line.update(fraction, done=f"{self.skipped + finished}/{self.total}",
                          failed=failed, running=running)
 
     def done(self) -> None:
