@@ -66,6 +66,10 @@ SCRIPT = textwrap.dedent(f"""
 """)
 
 
+#: the toys compile the whole engine afresh in their own cache: about two minutes on 2 cores
+SLOW = pytest.mark.slow
+
+
 @pytest.fixture(scope="module")
 def toy_run(tmp_path_factory):
     env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path_factory.mktemp("numba_cache")),
@@ -76,12 +80,14 @@ def toy_run(tmp_path_factory):
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
+@SLOW
 def test_the_toy_law_and_effect_are_registered_and_configured(toy_run):
     assert toy_run["laws"][-1] == "toy_spring"
     assert toy_run["history"][0] == "state"
     assert toy_run["history"][-1] == "toy_pull.calls"
 
 
+@SLOW
 def test_the_engine_applies_the_toy_law_then_the_toy_effect(toy_run):
     expected = K * STIFFNESS * OVERLAP - PULL
     assert toy_run["pair_fn"] == pytest.approx(expected, rel=1e-9)
@@ -91,6 +97,7 @@ def test_the_engine_applies_the_toy_law_then_the_toy_effect(toy_run):
     assert toy_run["pair_calls"][-1] == 3.0 and toy_run["floor_calls"][-1] == 3.0
 
 
+@SLOW
 def test_the_driver_gives_the_same_closed_form(toy_run):
     for u, f in zip(toy_run["driver_overlap"], toy_run["driver_force"], strict=True):
         # apart (u <= 0) the law keeps no contact and the effect does not act

@@ -1,6 +1,6 @@
 """`pcdem paper` on a tiny configuration: every section, the JSON keys, the verdicts in the
-report's words, a rerun that runs nothing, a rerun after a lost specimen that runs only it, and
-one-line errors (exit 2) before anything runs."""
+report's words, a rerun that runs nothing, an interrupted run with a lost specimen that the
+rerun finishes running only it, and one-line errors (exit 2) before anything runs."""
 
 import json
 import re
@@ -82,18 +82,6 @@ def test_a_rerun_runs_nothing_and_writes_the_same_verdicts(paper, tiny_configs,
     assert json.loads((out / "paper.json").read_text(encoding="utf-8"))["verdicts"] == before
 
 
-def test_a_lost_specimen_is_all_a_rerun_runs(paper, tiny_configs, thin_two_sphere, tmp_path):
-    out = tmp_path / "copy"
-    shutil.copytree(paper[0], out)
-    (out / "mixes" / "G017" / "specimens" / "seed_1" / "summary.json").unlink()
-    kept = (out / "two_sphere" / "diagnosis" / "diagnosis.json").stat().st_mtime_ns
-    again = run_paper(out, tiny_configs, True, 1, data=thin_two_sphere, quiet=True,
-                      pool=inline_pool(), echo=lambda line: None)
-    assert (again.ran, again.skipped) == (1, len(MIXES))
-    assert (out / "two_sphere" / "diagnosis" / "diagnosis.json").stat().st_mtime_ns == kept
-    assert "G017 small" in json.loads((out / "paper.json").read_text())["mixes"]
-
-
 class _Interrupting:
     """An executor whose first task is interrupted (Ctrl-C while it is submitted)."""
 
@@ -106,7 +94,8 @@ def test_an_interrupted_run_says_what_is_kept_and_a_rerun_finishes_it(paper, tin
                                                                       tmp_path):
     out = tmp_path / "copy"
     shutil.copytree(paper[0], out)
-    (out / "mixes" / "G015" / "specimens" / "seed_1" / "summary.json").unlink()
+    (out / "mixes" / "G015" / "specimens" / "seed_1" / "summary.json").unlink()  # a lost one
+    kept = (out / "two_sphere" / "diagnosis" / "diagnosis.json").stat().st_mtime_ns
     with pytest.raises(PaperInterrupted) as stop:
         run_paper(out, tiny_configs, True, 1, data=thin_two_sphere, quiet=True,
                   pool=Pool(_Interrupting(), 1, "interrupting"), echo=lambda line: None)
@@ -117,23 +106,37 @@ def test_an_interrupted_run_says_what_is_kept_and_a_rerun_finishes_it(paper, tin
     again = run_paper(out, tiny_configs, True, 1, data=thin_two_sphere, quiet=True,
                       pool=inline_pool(), echo=lambda line: None)
     assert (again.ran, again.skipped, again.failed) == (1, len(MIXES), [])
+    assert (out / "two_sphere" / "diagnosis" / "diagnosis.json").stat().st_mtime_ns == kept
+    assert "G015 small" in json.loads((out / "paper.json").read_text())["mixes"]
 
 
-def test_a_folder_of_another_mode_or_changed_configs_exits_2(paper, tiny_configs, tmp_path,
-                                                             monkeypatch, capsys):
+def test_a_folder_of_another_mode_data_or_configs_exits_2(paper, tiny_configs, thin_two_sphere,
+                                                         tmp_path, monkeypatch, capsys):
     out = paper[0]
+    before = (out / "paper_run.json").read_text()
     code, _, err = pcdem_main(monkeypatch, capsys, "paper", "--out", out, "--configs",
-                              tiny_configs, "--quiet")
+                              tiny_configs, "--two-sphere-data", thin_two_sphere, "--quiet")
     assert code == 2 and err == [f"{out}: holds --quick; rerun it the same way to finish it, "
                                  "or give another --out"]
+    code, _, err = pcdem_main(monkeypatch, capsys, "paper", "--quick", "--out", out,
+                              "--configs", tiny_configs, "--quiet")
+    assert code == 2 and err == [f"{out}: was run on the two-sphere data "
+                                 f"{thin_two_sphere.resolve()}; give the same "
+                                 "--two-sphere-data, or another --out"]
     changed = tmp_path / "configs"
     shutil.copytree(tiny_configs, changed)
     path = changed / "G020.yaml"
     path.write_text(path.read_text() + "contact: {scaling_K: 2.0e5}\n")
     code, _, err = pcdem_main(monkeypatch, capsys, "paper", "--quick", "--out", out,
-                              "--configs", changed, "--two-sphere-data", "/nonexistent.csv")
+                              "--configs", changed, "--two-sphere-data", thin_two_sphere)
+    assert code == 2 and err == [f"{out}: the config of G020 changed since this folder was run "
+                                 "(config sha256 differs); give another --out, or delete "
+                                 f"{out / 'mixes' / 'G020'} to rerun that mix"]
+    code, _, err = pcdem_main(monkeypatch, capsys, "paper", "--quick", "--out", out,
+                              "--two-sphere-data", "/nonexistent.csv")
     assert code == 2 and err == ["--two-sphere-data /nonexistent.csv: not found (a two-sphere "
                                  "CSV or a folder of them)"]
+    assert (out / "paper_run.json").read_text() == before  # nothing was run or rewritten
 
 
 def test_a_missing_mix_config_exits_2_before_anything_runs(tmp_path, monkeypatch, capsys):
