@@ -15,7 +15,8 @@ def register(app: typer.Typer) -> None:
         out: Path = typer.Option(Path("results/paper"), "--out", help="output folder; rerun "
                                  "to finish what an interrupted run left"),
         quick: bool = typer.Option(False, "--quick", help="one specimen per mix and fewer "
-                                   "two-sphere starts (about 10 minutes on 2 cores)"),
+                                   "two-sphere starts (about 15 minutes on 2 cores, most "
+                                   "of it one Ca0.29 specimen; docs/paper.md)"),
         workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1,
                                     help="tasks run at once (one process and one Numba "
                                     "thread each; with --dask local: the cluster's workers)"),

@@ -25,8 +25,9 @@ MIXES_DIR, TWO_SPHERE_DIR, CONVERGENCE_DIR = "mixes", "two_sphere", "convergence
 CONVERGENCE_MIX = "G022"  # the cheapest mix: its check costs about five of its specimens
 #: the convergence check runs the rest and the compaction four times, one at half the step
 CONVERGENCE_COST = 5.4
-#: seconds per multi-start of the two-sphere steps, one core (measured: docs/paper.md)
-CALIBRATION_S_PER_START, DIAGNOSIS_S_PER_START = 1.0, 8.0
+#: the two-sphere chain on one core (measured, docs/paper.md "Cost"): each calibration about
+#: 0.5 s per start; the diagnosis mostly its candidates' fits, 90 s, plus 1.5 s per start
+CALIBRATION_S_PER_START, DIAGNOSIS_FIXED_S, DIAGNOSIS_S_PER_START = 0.5, 90.0, 1.5
 
 
 @dataclass(frozen=True, eq=False)
@@ -44,7 +45,7 @@ class TwoSphereTask:
         return step_done(self.folder, WITH_EFFECTS)
 
     def cost_s(self) -> float:
-        return (2 * CALIBRATION_S_PER_START * self.starts.calibration
+        return (2 * CALIBRATION_S_PER_START * self.starts.calibration + DIAGNOSIS_FIXED_S
                 + DIAGNOSIS_S_PER_START * self.starts.diagnosis)
 
 
