@@ -77,7 +77,7 @@ def standing_rows(cfg: dict, summaries: list[dict]) -> list[dict]:
     no rest or never reached the pre-load."""
     pop = build_population(MixConfig.model_validate(cfg))
     d_max = max(2.0 * c.outer_radius_m for c in pop.classes) * 1e3
-    design = 1.0 - pop.aggregate_volume_per_m3 - pop.paste_volume_per_m3
+    design = pop.design_void_content
     rows = []
 
     def values(key):

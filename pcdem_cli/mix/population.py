@@ -78,6 +78,12 @@ class Population:
         return total_mass / (self.aggregate_volume_per_m3 + self.paste_volume_per_m3)
 
     @property
+    def design_void_content(self) -> float:
+        """1 − aggregate − paste per m³ of the mix design: what a fully consolidated specimen
+        would keep."""
+        return 1.0 - self.aggregate_volume_per_m3 - self.paste_volume_per_m3
+
+    @property
     def expected_specimen_mass_kg(self) -> float:
         """Mass in the struck-off mould at the assumed loose packing fraction."""
         return self.loose_packing_fraction * self.mould_volume_m3 * self.coated_density

@@ -23,6 +23,8 @@ class PaperContext:
     quick: bool
     invocations: list[dict]  # of ``pcdem paper`` on this folder: tasks run, wall_s, when
     _runs: dict = field(default_factory=dict)
+    _summaries: dict = field(default_factory=dict)
+    _ensembles: dict = field(default_factory=dict)
 
     @property
     def cores(self) -> int:
@@ -56,13 +58,19 @@ class PaperContext:
 
     def summary(self, key: str) -> dict | None:
         """The mix's summary.json (mean and s.d. over its finished specimens)."""
-        run = self.run(key)
-        return None if run is None else read_json(run.out_dir / "summary.json")
+        if key not in self._summaries:
+            run = self.run(key)
+            self._summaries[key] = None if run is None else \
+                read_json(run.out_dir / "summary.json")
+        return self._summaries[key]
 
     def ensemble(self, key: str) -> Ensemble | None:
-        run = self.run(key)
-        curves = [] if run is None else [c for c in run.curves if c.strain.size >= 2]
-        return ensemble(curves) if curves else None
+        """Mean and band of the mix's curves (every section reads the same one)."""
+        if key not in self._ensembles:
+            run = self.run(key)
+            curves = [] if run is None else [c for c in run.curves if c.strain.size >= 2]
+            self._ensembles[key] = ensemble(curves) if curves else None
+        return self._ensembles[key]
 
     def image(self, alt: str, path: Path) -> str:
         """The Markdown of a figure, or nothing when it was not drawn."""

@@ -59,7 +59,7 @@ def table_rows(ctx: PaperContext, keys) -> list[dict]:
                         | dict.fromkeys(COLUMNS, "–"))
             continue
         pop = build_population(m.config)
-        design = 1.0 - pop.aggregate_volume_per_m3 - pop.paste_volume_per_m3
+        design = pop.design_void_content
         rows.append({"mix": m.config.name, "specimens": f"{len(s['seeds'])} of {len(m.seeds)}",
                      COLUMNS[0]: _ms(s, "specimen_mass_kg", ".3f"),
                      COLUMNS[1]: _ms(s, "initial_porosity", ".3f"),

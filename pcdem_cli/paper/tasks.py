@@ -8,7 +8,6 @@ only what is not done.
     DIR/convergence/<mix>/                                (``pcdem run --check-convergence``)
 """
 
-import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,7 +16,7 @@ import yaml
 
 from ..config.mix import MixConfig
 from ..sweep.cost import estimate
-from ..sweep.execute import CONFIG_FILE, DONE, Task, specimen_status
+from ..sweep.execute import CONFIG_FILE, DONE, Task, recorded_run, specimen_status
 from .mixes import MixRun
 from .two_sphere import WITH_EFFECTS, TwoSphereStarts, run_two_sphere, step_done
 
@@ -67,19 +66,11 @@ class ConvergenceTask:
 def run_convergence(folder: str, config: dict, config_path: str) -> str:
     """Worker side: ``check_convergence`` of the mix into ``folder``. DONE or FAILED."""
     from ..protocols.specimen.convergence import check_convergence
-    from ..sweep.execute import FAILED, record_failure, record_interrupted
 
     numba.set_num_threads(1)
     out = Path(folder)
-    try:
-        check_convergence(MixConfig.model_validate(config), out, config_path, quiet=True)
-        return DONE
-    except KeyboardInterrupt as err:
-        record_interrupted(out, err)
-        raise
-    except Exception as err:  # noqa: BLE001 - recorded, the rest goes on
-        record_failure(out, f"{type(err).__name__}: {err}", traceback.format_exc())
-    return DONE if (out / "convergence.json").is_file() else FAILED
+    return recorded_run(out, lambda: check_convergence(MixConfig.model_validate(config), out,
+                                                       config_path, quiet=True))
 
 
 def mix_dir(out: Path, mix: MixRun) -> Path:

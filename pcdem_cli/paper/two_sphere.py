@@ -9,7 +9,6 @@ a failure recorded in the folder's ``error.json``, never raised).
 """
 
 import json
-import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -42,19 +41,10 @@ def step_done(folder: Path, step: str) -> bool:
 
 def run_two_sphere(folder: str, data: str | None, starts: TwoSphereStarts) -> str:
     """Worker side: the steps not done yet, into ``folder``/<step>. DONE or FAILED."""
-    from ..sweep.execute import DONE, FAILED, record_failure, record_interrupted
+    from ..sweep.execute import recorded_run
 
     numba.set_num_threads(1)
-    root = Path(folder)
-    try:
-        _steps(root, data, starts)
-        return DONE
-    except KeyboardInterrupt as err:
-        record_interrupted(root, err)
-        raise
-    except Exception as err:  # noqa: BLE001 - recorded, the specimens go on
-        record_failure(root, f"{type(err).__name__}: {err}", traceback.format_exc())
-    return FAILED
+    return recorded_run(Path(folder), lambda: _steps(Path(folder), data, starts))
 
 
 def _steps(root: Path, data: str | None, starts: TwoSphereStarts) -> None:

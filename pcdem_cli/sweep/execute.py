@@ -82,16 +82,24 @@ def run_task(config: dict, seed: int, variant_dir: str, threads: int = 1) -> str
     out = specimen_dir(Path(variant_dir), seed)
     if out.exists():  # what an interrupted or failed attempt left
         shutil.rmtree(out)
+    return recorded_run(out, lambda: run_specimen(MixConfig.model_validate(config), seed, out,
+                                                  str(Path(variant_dir) / CONFIG_FILE)),
+                        seed=seed)
+
+
+def recorded_run(out: Path, work, **identity) -> str:
+    """Worker side of every task: ``work()``; DONE, or FAILED with its ``error.json`` in
+    ``out`` (one task's crash must not stop the others); a signal is recorded in
+    ``interrupted.json`` (the task is run again) and re-raised."""
     try:
-        run_specimen(MixConfig.model_validate(config), seed, out,
-                     str(Path(variant_dir) / CONFIG_FILE))
+        work()
         return DONE
     except EngineHealthError as err:
-        record_failure(out, "the run stopped: " + "; ".join(err.lines), "", seed=seed)
-    except Exception as err:  # noqa: BLE001 - one variant's crash must not stop the others
-        record_failure(out, f"{type(err).__name__}: {err}", traceback.format_exc(), seed=seed)
-    except KeyboardInterrupt as err:  # a signal: what was recorded is closed; say so, go on
-        record_interrupted(out, err, seed=seed)
+        record_failure(out, "the run stopped: " + "; ".join(err.lines), "", **identity)
+    except Exception as err:  # noqa: BLE001 - recorded, the other tasks go on
+        record_failure(out, f"{type(err).__name__}: {err}", traceback.format_exc(), **identity)
+    except KeyboardInterrupt as err:  # what was recorded is closed; say so, go on
+        record_interrupted(out, err, **identity)
         raise
     return FAILED
 
