@@ -2,6 +2,7 @@
 
 Usage: python benchmarks/convergence_seeds.py CONFIG [--seeds 1 2 3 4 5 6] [--out DIR]
                                               [--jobs 2] [--reuse] [--no-control] [--quarter]
+                                              [--worst-case]
 
 For each seed (``numerics.seed`` = seed), deposits and strikes off one specimen, and rests and
 compacts copies of it, as ``pcdem run --check-convergence`` does: default numerics, half the time
@@ -13,7 +14,10 @@ variant it prints the mean stress at strains 0.05, 0.10, 0.15 and the strain at 
 the mean against the default with its standard error from the paired per-seed differences, and the
 same for the plate displacement at the pre-load (where the strain axis starts) and for the mean
 plate load over the compaction's 10-14 s (``APPROACH_WINDOW_S``, the plate approaching the bed; a
-G0.22 bed reaches the pre-load after 13-23 s). ``--quarter`` adds a quarter of the time step. Seeds
+G0.22 bed reaches the pre-load after 13-23 s). ``--quarter`` adds a quarter of the time step,
+``--worst-case`` the worst-case step (the bound of the stiffest contact on the lightest particle
+throughout, instead of the step of the contacts that exist: ``numerics.time_step.from_contacts:
+false``). Seeds
 run in ``--jobs`` processes, one Numba thread each; each seed's result is kept in
 ``OUT/seed_<s>.json`` (``--reuse`` reads it back instead of running)."""
 
@@ -32,22 +36,26 @@ STRAINS = ("0.05", "0.10", "0.15")
 STRESSES_MPA = ("0.1", "0.5")  # the rise read as the strain where it reaches these stresses
 PERTURBATION_M = 1e-9
 CONTROL = "perturbed 1e-9 m"
+WORST_CASE = "worst-case step"
 APPROACH_WINDOW_S = (10.0, 14.0)
 
 
-def variants(numerics, control: bool, quarter: bool = False) -> dict:
+def variants(numerics, control: bool, quarter: bool = False, worst_case: bool = False) -> dict:
     c = numerics.compaction
     out = {"default": (c, False),
            "half time step": (c.with_step(0.5), False),
            "half inertia scaling": (c.with_inertia(0.5), False)}
     if quarter:
         out["quarter time step"] = (c.with_step(0.25), False)
+    if worst_case:
+        out[WORST_CASE] = (dataclasses.replace(c, contact_safety=None), False)
     if control:
         out[CONTROL] = (c, True)
     return out
 
 
-def run_seed(config: str, seed: int, control: bool, quarter: bool = False) -> dict:
+def run_seed(config: str, seed: int, control: bool, quarter: bool = False,
+             worst_case: bool = False) -> dict:
     """Stress at STRAINS (MPa), pre-load displacement (mm) and steps of every variant."""
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     import numba
@@ -70,7 +78,7 @@ def run_seed(config: str, seed: int, control: bool, quarter: bool = False) -> di
     strike_off.run(ctx)
     test = press_test(cfg)
     rows = {}
-    for name, (stage, perturb) in variants(numerics, control, quarter).items():
+    for name, (stage, perturb) in variants(numerics, control, quarter, worst_case).items():
         twin = copy.deepcopy(sim)
         if perturb:
             rng = np.random.default_rng(seed)
@@ -78,7 +86,7 @@ def run_seed(config: str, seed: int, control: bool, quarter: bool = False) -> di
                                                      twin.particles.position.shape)
         record = MemoryRecord()
         twin_ctx = RunContext(twin, cfg, dataclasses.replace(numerics, compaction=stage), record)
-        rest.run(twin_ctx)  # the rest shares the compaction's numerics
+        rest_result = rest.run(twin_ctx)  # the rest shares the compaction's numerics
         result = compaction.run(twin_ctx, pop)
         series = record.arrays(compaction.NAME)
         curve = simulated_curve(series, test)
@@ -87,6 +95,7 @@ def run_seed(config: str, seed: int, control: bool, quarter: bool = False) -> di
         row = {"approach_load_N": float(series["load_N"][window].mean())
                if window.any() else None,
                "dt_s": stage.dt_s, "mass_scaling": stage.mass_scaling, "steps": result["steps"],
+               "rest_steps": rest_result["steps"],
                "preload_displacement_mm": None if result["preload_displacement_m"] is None
                else result["preload_displacement_m"] * 1e3}
         for e in STRAINS:
@@ -120,13 +129,15 @@ def main() -> None:
     parser.add_argument("--reuse", action="store_true")
     parser.add_argument("--no-control", action="store_true", help="skip the perturbed copy")
     parser.add_argument("--quarter", action="store_true", help="add a quarter time step")
+    parser.add_argument("--worst-case", action="store_true",
+                        help="add the worst-case step (numerics.time_step.from_contacts: false)")
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     todo = [s for s in args.seeds
             if not (args.reuse and (args.out / f"seed_{s}.json").is_file())]
     with worker_pool(max(1, args.jobs)) as pool:
         futures = {s: pool.submit(run_seed, str(args.config.resolve()), s, not args.no_control,
-                                  args.quarter) for s in todo}
+                                  args.quarter, args.worst_case) for s in todo}
         for s, fut in futures.items():
             (args.out / f"seed_{s}.json").write_text(json.dumps(fut.result(), indent=1))
     rows = [json.loads((args.out / f"seed_{s}.json").read_text()) for s in args.seeds]
@@ -134,12 +145,13 @@ def main() -> None:
             + ["preload_displacement_mm", "approach_load_N"])
     print("| seed | variant | " + " | ".join(f"stress at {e} (MPa)" for e in STRAINS)
           + "".join(f" | strain at {s} MPa" for s in STRESSES_MPA)
-          + " | pre-load at (mm) | approach load (N) | steps |")
+          + " | pre-load at (mm) | approach load (N) | steps (rest + compaction) |")
     print("|---|---|" + "---|" * (len(keys) + 1))
     for r in rows:
         for name, v in r["variants"].items():
             cells = ["-" if v.get(k) is None else f"{v[k]:.4g}" for k in keys]
-            print(f"| {r['seed']} | {name} | " + " | ".join(cells) + f" | {v['steps']} |")
+            print(f"| {r['seed']} | {name} | " + " | ".join(cells)
+                  + f" | {v.get('rest_steps', 0)} + {v['steps']} |")
     print("\nChange of the mean against the default (± s.e. of the paired per-seed differences"
           "; pre-load displacement in mm, strain at a stress in absolute strain):\n")
     print("| variant | " + " | ".join(f"stress at {e}" for e in STRAINS)

@@ -32,6 +32,18 @@ class TimeStepConfig(StrictModel):
         "seeds and one Ca0.29, and takes 1.5 times fewer steps: docs/run.md, Numerics)",
     )
     fixed_s: Positive | None = Field(None, description="the step when policy is 'fixed'")
+    from_contacts: bool = Field(
+        True,
+        description="auto, rest and compaction: before every sample, the stable step of the "
+        "contacts that exist (a per-particle bound on the network's largest eigenvalue, core "
+        "springs where cores may touch before the next sample) times contacts_safety_factor; "
+        "false: the worst-case bound above throughout (docs/run.md, Numerics)",
+    )
+    contacts_safety_factor: float = Field(
+        0.8, gt=0.0, lt=1.0,
+        description="fraction of the contacts' stable step taken when from_contacts is on (the "
+        "bound is an upper bound on the largest eigenvalue, not an estimate)",
+    )
 
     @model_validator(mode="after")
     def _fixed_needs_value(self):

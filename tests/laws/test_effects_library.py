@@ -38,7 +38,10 @@ def added(effect, params, u=U, u_dot=1e-3, wall=False):
     return fn
 
 
-def _yield_path(speeds, dt=1e-4, params=(2e5, 1e-5), u=U):
+UNCAPPED = math.inf  # a yield effect's packed cap ω² when none is set
+
+
+def _yield_path(speeds, dt=1e-4, params=(2e5, 1e-5, UNCAPPED), u=U):
     """paste_yield forces along a path of prescribed approach speeds (one per step)."""
     hist = np.zeros(1)
     row = np.array(params)
@@ -71,26 +74,48 @@ def test_paste_yield_reverses_over_two_delta_and_resets_when_apart():
     assert f[199 + 100] == pytest.approx(0.0, abs=1e-9 * limit)
     assert f[199 + 200] == pytest.approx(-limit, rel=1e-9)
     assert np.all(np.diff(f[200:400]) < 0)
-    out = paste_yield.apply(contact(-1e-4, speed, dt, R, T, R, T), ZERO, np.array([2e5, 1e-5]),
+    out = paste_yield.apply(contact(-1e-4, speed, dt, R, T, R, T), ZERO,
+                            np.array([2e5, 1e-5, UNCAPPED]),
                             hist)
     assert out[0] == 0.0 and hist[0] == 0.0  # layers apart: no bridge, nothing stored
 
 
-def test_paste_yield_spring_is_capped_at_what_the_step_resolves():
-    """k_y = min(Y·V_u/δ, 0.16·m_eff/Δt²): a light pair at a long step gets the cap, and the
-    capped spring keeps ω·Δt at the default safety factor's 0.4."""
+def test_paste_yield_spring_is_capped_at_m_eff_omega_squared_whatever_the_step():
+    """k_y = min(Y·V_u/δ, m_eff·ω²): a light pair gets the cap, a heavy one Y and δ as written,
+    and neither depends on the step."""
     limit = 2e5 * paste_overlap_volume(U, R, T, R, T, False)
-    m_eff, dt, speed = 1e-6, 1e-3, 1e-6  # cap 1.6e-1 N/m, far below Y·V_u/δ (≈ 7e2 N/m)
-    c = contact(U, speed, dt, R, T, R, T, m_eff=m_eff)
-    fn, *_ = paste_yield.apply(c, ZERO, np.array([2e5, 1e-5]), np.zeros(1))
-    cap = paste_yield.STEP_RESOLVED * m_eff / dt**2
-    assert cap < limit / 1e-5
-    assert fn == pytest.approx(cap * speed * dt, rel=1e-12)
-    assert math.sqrt(cap / m_eff) * dt == pytest.approx(0.4, rel=1e-12)
-    # with the engine's masses and steps the cap lies above the spring: Y and δ act as written
-    fn, *_ = paste_yield.apply(contact(U, speed, dt, R, T, R, T, m_eff=1.0), ZERO,
-                               np.array([2e5, 1e-5]), np.zeros(1))
-    assert fn == pytest.approx(limit / 1e-5 * speed * dt, rel=1e-12)
+    omega2, speed = 1e4, 1e-6
+    for dt in (1e-3, 1e-4):
+        light = contact(U, speed, dt, R, T, R, T, m_eff=1e-6)  # cap 1e-2 N/m
+        fn, *_ = paste_yield.apply(light, ZERO, np.array([2e5, 1e-5, omega2]), np.zeros(1))
+        assert 1e-6 * omega2 < limit / 1e-5
+        assert fn == pytest.approx(1e-6 * omega2 * speed * dt, rel=1e-12)
+        heavy = contact(U, speed, dt, R, T, R, T, m_eff=1.0)  # cap 1e4 N/m, above Y·V_u/δ
+        fn, *_ = paste_yield.apply(heavy, ZERO, np.array([2e5, 1e-5, omega2]), np.zeros(1))
+        assert fn == pytest.approx(limit / 1e-5 * speed * dt, rel=1e-12)
+
+
+@pytest.mark.parametrize("omega2", [UNCAPPED, 2e5])
+def test_paste_yield_force_follows_the_path_not_the_step(omega2):
+    """The return mapping at three step sizes along the same path (approach 30 µm, reverse
+    15 µm, approach 5 µm): the same force at every common time, capped (the cap binds: the
+    force builds over Y·V_u/(m_eff·ω²) = 35 µm, not δ) or not."""
+    row = np.array([2e5, 1e-5, omega2])
+    legs = ((3e-5, 1.0), (1.5e-5, -1.0), (5e-6, 1.0))  # (travel, direction)
+    speed, forces = 1e-3, {}
+    for dt in (1e-4, 5e-5, 2.5e-5):
+        hist, out = np.zeros(1), []
+        for travel, sign in legs:
+            for _ in range(int(round(travel / (speed * dt)))):
+                c = contact(U, sign * speed, dt, R, T, R, T, m_eff=1.0)
+                out.append(paste_yield.apply(c, ZERO, row, hist)[0])
+        forces[dt] = np.array(out)
+    coarse = forces[1e-4]
+    for dt, f in forces.items():
+        every = int(round(1e-4 / dt))
+        np.testing.assert_allclose(f[every - 1::every], coarse, rtol=1e-9,
+                                   atol=1e-12 * np.abs(coarse).max())
+    assert np.ptp(coarse) > 0.0
 
 
 def test_paste_yield_base_is_scaled_by_K_like_table_2():
@@ -180,22 +205,40 @@ def test_every_effect_states_what_it_adds_to_the_stable_step():
         "film_yield": {"yield_stress_Pa": 40.0},
         "rolling_resistance": {"coefficient": 0.1, "tangential_stiffness_N_per_m": 2e3},
     }
-    values = {"normal_dashpot": (0.0, 3.0), "paste_yield": (0.0, 0.0),  # capped by the step
+    values = {"normal_dashpot": (0.0, 3.0),
+              "paste_yield": (1e10 * volume / 1e-5, 0.0),  # before its cap m_eff·ω²
               "shear_thinning": (0.0, 0.5 * 1e9 * volume / 1e-3), "capillary": (0.0, 0.0),
               "wall_adhesion": (3e9 * volume / 1e-5, 0.0),
               "lubrication": (0.0, 6.0 * math.pi * 2.0 * radius**2 / 4e-5),  # at the cut-off
-              "film_yield": (0.0, 0.0),  # capped by the step, as paste_yield
+              "film_yield": (math.inf, 0.0),  # unbounded before its cap (the gap, not V_u)
               "rolling_resistance": (2.5 * 2e3, 0.0)}
     assert set(expected) == set(registry.effect_names())
-    total = [0.0, 0.0]
+    totals = {False: [0.0, 0.0], True: [0.0, 0.0]}  # the uncapped effects', the capped ones'
     for name, fields in expected.items():
-        params = registry.get_effect(name).Params.model_validate(fields)
-        got = registry.get_effect(name).step_limits(params, volume, radius)
+        effect = registry.get_effect(name)
+        got = effect.step_limits(effect.Params.model_validate(fields), volume, radius)
         assert got == pytest.approx(values[name], rel=1e-12), name
-        total = [total[0] + got[0], total[1] + got[1]]
+        total = totals[getattr(effect, "CAPPED", False)]
+        total[0], total[1] = total[0] + got[0], total[1] + got[1]
     enabled = {n: registry.get_effect(n).Params.model_validate(f) for n, f in expected.items()}
-    assert registry.step_limits(enabled, volume, radius) == pytest.approx(tuple(total),
-                                                                         rel=1e-12)
+    for capped, total in totals.items():
+        assert registry.step_limits(enabled, volume, radius, capped=capped) == pytest.approx(
+            tuple(total), rel=1e-12)
+    assert {n for n in expected if getattr(registry.get_effect(n), "CAPPED", False)} == {
+        "paste_yield", "film_yield"}
+
+
+def test_a_stage_caps_every_unset_yield_spring_at_its_frequency():
+    enabled = {"paste_yield": paste_yield.Params(yield_base_N_per_m3=1e9),
+               "film_yield": film_yield.Params(yield_stress_Pa=40.0,
+                                               cap_frequency_rad_per_s=7.0),
+               "capillary": capillary.Params(surface_tension_N_per_m=0.07)}
+    capped = registry.with_frequency_caps(enabled, 300.0)
+    assert capped["paste_yield"].cap_frequency_rad_per_s == 300.0
+    assert capped["film_yield"].cap_frequency_rad_per_s == 7.0  # set by the user: kept
+    assert capped["capillary"] is enabled["capillary"]
+    assert paste_yield.pack(capped["paste_yield"])[2] == 300.0**2
+    assert paste_yield.pack(enabled["paste_yield"])[2] == math.inf
 
 
 # Rolling resistance: two equal spheres of outer radius R + T pressed with F_n, i rolling on j.
@@ -339,7 +382,7 @@ def plastic_film_force(h, h_edge, tau, r_star):
                 epsrel=1e-10, limit=200)[0]
 
 
-def _film_path(speeds, params=(40.0, 1e-5), u=U, dt=1e-4):
+def _film_path(speeds, params=(40.0, 1e-5, UNCAPPED), u=U, dt=1e-4):
     hist = np.zeros(1)
     out = [film_yield.apply(contact(u, v, dt, R, T, R, T), ZERO, np.array(params), hist)[0]
            for v in speeds]
@@ -351,7 +394,8 @@ def test_film_yield_is_the_plastic_pressure_over_the_paste_film(gap):
     tau = 40.0
     limit = film_yield.film_limit(gap, 2 * T, R / 2, tau)
     assert limit == pytest.approx(plastic_film_force(gap, 2 * T, tau, R / 2), rel=1e-7)
-    forces = _film_path([1e-3] * 150, params=(tau, 1e-5), u=2 * T - gap)  # 15 µm > δ: held
+    # 15 µm > δ: held
+    forces = _film_path([1e-3] * 150, params=(tau, 1e-5, UNCAPPED), u=2 * T - gap)
     assert forces[-1] == pytest.approx(limit, rel=1e-12)
 
 

@@ -172,18 +172,23 @@ def test_auto_compaction_step_comes_from_the_auto_core_stiffness():
         cfg.numerics.time_step.safety_factor * num.compaction.spring_limit_s, rel=1e-12)
 
 
-def test_paste_step_is_the_bound_without_the_core_spring():
-    """The quasi-static stages' second step: the stiffest paste spring (full paste overlap of
-    the largest particles, as for the settling) on the lightest scaled particle."""
+def test_the_quasi_static_stages_take_the_step_of_the_contacts_that_exist():
+    """The compaction (and the rest) carry the fraction of the contacts' stable step they take;
+    ``from_contacts: false`` keeps the worst-case step throughout. The yield cap's frequency is
+    that of the worst-case step's stiffest spring on its lightest pair, whichever is used."""
     cfg, pop, num = _numerics()
+    assert num.compaction.contact_safety == cfg.numerics.time_step.contacts_safety_factor
+    assert num.settling.contact_safety is None and num.strike_off.contact_safety is None
+    _, _, worst = _numerics(changes={"numerics": {"time_step": {"from_contacts": False}}})
+    assert worst.compaction.contact_safety is None
+    assert worst.compaction.dt_s == num.compaction.dt_s
     c = num.compaction
-    k_paste = _stiffness_of(num.settling.spring_limit_s, min(
-        k.particle_mass_kg for k in pop.classes))  # the settling step's stiffest spring
-    assert k_paste < num.core_stiffness_N_per_m  # the core is the stiffest, so ...
-    expected = _spring_step(cfg, pop, k_paste, c.mass_scaling)
-    assert c.dt_paste_s == pytest.approx(expected, rel=1e-9)  # ... the paste step is longer
-    assert c.dt_paste_s / c.dt_s == pytest.approx(
-        math.sqrt(num.core_stiffness_N_per_m / k_paste), rel=1e-9)
+    m_eff = 0.5 * min(k.particle_mass_kg for k in pop.classes) * c.mass_scaling  # one size
+    k_stiff = m_eff * c.frequency_rad_per_s**2
+    # undamped Burger law: the worst-case step is the safety factor of 2/ω
+    assert c.dt_s == pytest.approx(cfg.numerics.time_step.safety_factor * 2.0
+                                   / c.frequency_rad_per_s, rel=1e-12)
+    assert k_stiff >= num.core_stiffness_N_per_m
 
 
 def test_inertia_scaled_by_size_puts_every_size_at_the_same_inertial_number():
@@ -222,7 +227,7 @@ def test_fixed_time_step_is_used_in_every_stage():
     _, _, num = _numerics(changes=changes)
     _, _, auto = _numerics()
     assert num.settling.dt_s == num.compaction.dt_s == 2.5e-6
-    assert num.compaction.dt_paste_s is None  # one step throughout
+    assert num.compaction.contact_safety is None  # one step throughout
     # the stable bounds are still reported, and are those of the automatic choice
     assert num.compaction.spring_limit_s == pytest.approx(auto.compaction.spring_limit_s)
 
@@ -256,8 +261,8 @@ def test_convergence_variants_halve_the_step_and_the_inertia_scaling():
     half_f = v["half inertia scaling"].compaction
     assert half_f.mass_scaling == 0.5 * c.mass_scaling
     assert half_f.dt_s == pytest.approx(c.dt_s / math.sqrt(2.0), rel=1e-12)
-    assert v["half time step"].compaction.dt_paste_s == 0.5 * c.dt_paste_s
-    assert half_f.dt_paste_s == pytest.approx(c.dt_paste_s / math.sqrt(2.0), rel=1e-12)
+    assert v["half time step"].compaction.contact_safety == 0.5 * c.contact_safety
+    assert half_f.contact_safety == c.contact_safety  # the contacts' step follows the masses
     for variant in v.values():  # only the compaction changes
         assert variant.settling == num.settling
         assert dataclasses.replace(variant, compaction=c) == num

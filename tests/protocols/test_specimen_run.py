@@ -109,11 +109,9 @@ def test_series_count_the_samples_of_each_stage(specimen_run, small_cfg):
     for stage in STAGE_NAMES:
         series = read_series(_h5(specimen_run), stage)
         n = series["time_s"].size
-        if "dt_s" in series:  # two steps (numerics: the paste step while no core may touch)
+        if "dt_s" in series:  # a step per sample (numerics: the step of the contacts)
             per = np.ceil(intervals[stage] / series["dt_s"] - 1e-9)
             assert stages[stage]["steps"] == per.sum()  # whole steps covering each interval
-            paste = series["dt_s"] != specimen_run.summary["numerics"]["dt_s"]  # core step
-            assert stages[stage]["steps_at_paste_step"] == per[paste].sum()
         else:
             assert stages[stage]["steps"] % n == 0  # the same whole number of steps per sample
         assert series["stage_time_s"][-1] == pytest.approx(stages[stage]["time_s"], rel=1e-12)

@@ -287,9 +287,9 @@ def test_plate_descends_at_the_press_speed(staged):
     cfg, series = staged.cfg, staged.record.arrays(compaction.NAME)
     comp = cfg.protocol.compaction
     speed = comp.press_speed_mm_per_min * 1e-3 / 60.0
-    dt = series["dt_s"]  # per sample: the core step or the paste step (numerics)
-    assert set(np.unique(dt)) <= {staged.numerics.compaction.dt_s,
-                                  staged.numerics.compaction.dt_paste_s}
+    dt = series["dt_s"]  # per sample: the step of the contacts (numerics), whole per interval
+    steps = comp.sampling_interval_s / dt
+    np.testing.assert_allclose(steps, np.round(steps), rtol=1e-9)
     z = series["plate_z_m"]
     result = staged.results[compaction.NAME]
     steps = np.ceil(comp.sampling_interval_s / dt - 1e-9)

@@ -17,9 +17,9 @@ Y·V_u, which follows the paste volume overlapped, this force peaks at core cont
 two-sphere data show a rate-independent force near contact.
 
 The force resists the motion at every speed alike; its sign change at rest is carried by the
-same elastic-plastic element as ``paste_yield`` (``common.yield_element``: a spring over δ,
-capped at what the step resolves, in series with a slider at ±F), so it asks for no smaller
-step. τ_y is written for the two-sphere paste and scaled by K for the specimen's. Cores that
+same elastic-plastic element as ``paste_yield`` (``common.yield_element``: a spring F/δ,
+capped at m_eff·ω² as ``paste_yield``'s, in series with a slider at ±F). τ_y is written for
+the two-sphere paste and scaled by K for the specimen's. Cores that
 overlap (h < 0) take the contact value.
 """
 
@@ -28,13 +28,14 @@ import math
 from numba import njit
 from pydantic import Field
 
+from pcdem_cli.laws.effects import common
 from pcdem_cli.laws.effects.common import core_radius, yield_element
 from pcdem_cli.schema import Positive, StrictModel
 
 NAME = "film_yield"
 SCALED_BY_K = ("yield_stress_Pa",)
 HISTORY: tuple[str, ...] = ("force",)
-PARAMS = ("yield_stress", "yield_displacement")
+PARAMS = ("yield_stress", "yield_displacement", "cap_frequency_squared")
 SIGNATURE = {"rate": "independent", "phase": "approach and separation, opposite to the motion",
              "range": "peaks at core contact, falls as the square root of the gap",
              "mix": "paste yield stress"}
@@ -48,16 +49,23 @@ class Params(StrictModel):
     yield_displacement_m: Positive = Field(
         1.0e-5, description="δ: normal travel over which the force builds up after a reversal "
         "(m)")
+    cap_frequency_rad_per_s: Positive | None = Field(
+        None, description="ω: the yield spring F/δ is at most m_eff·ω² (rad/s), as "
+        "paste_yield's; none: uncapped")
 
 
 def pack(p: Params) -> list[float]:
-    return [p.yield_stress_Pa, p.yield_displacement_m]
+    return [p.yield_stress_Pa, p.yield_displacement_m, common.packed_cap(p)]
+
+
+#: its spring is capped at m_eff·ω², as paste_yield's
+CAPPED = True
 
 
 def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
-    """(stiffness N/m, explicit dashpot N·s/m): none, the spring is capped by the step it is
-    given (as ``paste_yield``'s)."""
-    return 0.0, 0.0
+    """(stiffness N/m, explicit dashpot N·s/m) before the cap: unbounded (the film force
+    follows the gap, not V_u, and peaks at core contact), so the cap is what binds."""
+    return float("inf"), 0.0
 
 
 @njit(cache=True, inline="always")
@@ -80,6 +88,6 @@ def apply(c, f, params, hist):
         return fn, ftx, fty, ftz, mx, my, mz
     h_edge = c.t_i + c.t_j
     limit = film_limit(h_edge - c.u, h_edge, core_radius(c.r_i, c.r_j, c.wall), params[0])
-    held = yield_element(hist[0], limit, params[1], c.u_dot, c.dt, c.m_eff)
+    held = yield_element(hist[0], limit, params[1], c.u_dot, c.dt, c.m_eff * params[2])
     hist[0] = held
     return fn + held, ftx, fty, ftz, mx, my, mz

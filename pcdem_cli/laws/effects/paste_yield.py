@@ -15,19 +15,22 @@ elastic travel before it flows (a critical strain of about 1 % over a bridge of 
 the default 10 µm is 1 % of the two-sphere test's travel and a small part of a compacted bed's
 paste overlaps (tens of µm). A bed at rest then stands within a few δ per contact layer.
 
-The spring is a penalty regularisation of a rigid-plastic element, so its stiffness is
-limited to what the time step resolves on the contact, as explicit codes limit a penalty
-contact's stiffness by nodal mass and step: k_y ≤ ``STEP_RESOLVED``·m_eff/Δt², the stiffness
-at which a pair of effective mass m_eff sits at ω·Δt = 0.4 (the engine's default safety factor
-0.2 puts the stiffest spring there). Below the cap, which covers a bed at rest (G0.22: a cap of
-5e6 N/m against 4e3-2e4 N/m at overlaps of 20-50 µm) and the two-sphere test, Y and δ act as
-written; above it (heavily overlapped contacts in an impact
-or under the press) the yield force builds over Y·V_u/k_cap instead of δ. The effect
-therefore never asks for a smaller step (``step_limits`` gives no stiffness): at most it
-doubles a contact's stiffness at the step already chosen, which the engine's margin covers
-(docs/run.md, "Numerics"). A fixed spring Y·V_u/δ would have set the settling step (9× more
-steps for G0.22); a rate regularisation F = Y·V_u·tanh(u̇/v_reg) is a dashpot Y·V_u/v_reg at
-rest, worse still.
+The spring is a penalty regularisation of a rigid-plastic element, integrated as a return
+mapping (``common.yield_element``): the force follows the path of u, not the step. Its
+stiffness Y·V_u/δ grows with the paste overlapped (80 times the Maxwell spring at every V_u),
+so it is capped at m_eff·ω², the stiffness at which the pair rings at ω
+(``cap_frequency_rad_per_s``). A specimen run sets ω for each stage to the frequency of its
+worst-case step's stiffest spring on its lightest pair (``numerics.StageNumerics.
+frequency_rad_per_s``): a value of the run's numerics, like the core stiffness, not of the step
+it takes. At the default worst-case step (safety 0.2, ω·Δt = 0.4) this is the cap the element
+had before, 0.16·m_eff/Δt², which followed the step given and so made the law depend on it
+(the six-seed check resolved that when a longer step was tried). Below the cap (a bed at rest,
+the two-sphere test, which sets none) Y and δ act as written; above it (heavily overlapped
+contacts in an impact or under the press) the yield force builds over Y·V_u/k_cap instead of
+δ. ``CAPPED``: the worst-case step counts the stiffest spring once for both (the doubling lies
+in its margin, docs/run.md); the step of the contacts that exist counts the capped spring of
+every contact (``engine.contact_step``). A rate regularisation F = Y·V_u·tanh(u̇/v_reg) is a
+dashpot Y·V_u/v_reg at rest, worse still.
 """
 
 from numba import njit
@@ -43,7 +46,7 @@ NAME = "paste_yield"
 #: and scaled by K for the specimen's (§6.2)
 SCALED_BY_K = ("yield_base_N_per_m3",)
 HISTORY: tuple[str, ...] = ("force",)
-PARAMS = ("yield_base", "yield_displacement")
+PARAMS = ("yield_base", "yield_displacement", "cap_frequency_squared")
 SIGNATURE = {"rate": "independent", "phase": "approach and separation, opposite to the motion",
              "range": "while the paste layers overlap", "mix": "paste yield stress"}
 APPLIES_TO = ("two_sphere", "specimen")
@@ -55,20 +58,23 @@ class Params(StrictModel):
                                           "a base coefficient that contact.scaling_K multiplies")
     yield_displacement_m: Positive = Field(
         1.0e-5, description="δ: normal travel over which the force builds up to Y·V_u (m)")
+    cap_frequency_rad_per_s: Positive | None = Field(
+        None, description="ω: the yield spring Y·V_u/δ is at most m_eff·ω² (rad/s); a "
+        "specimen run sets it for each stage (its worst-case step's frequency); none: uncapped")
 
 
 def pack(p: Params) -> list[float]:
-    return [p.yield_base_N_per_m3, p.yield_displacement_m]
+    return [p.yield_base_N_per_m3, p.yield_displacement_m, common.packed_cap(p)]
 
 
-#: the cap of the yield spring, k_y ≤ STEP_RESOLVED·m_eff/Δt² (``common.STEP_RESOLVED``)
-STEP_RESOLVED = common.STEP_RESOLVED
+#: its spring is capped at m_eff·ω² (module docstring)
+CAPPED = True
 
 
 def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
     """(stiffness N/m, explicit dashpot N·s/m) the effect adds at paste overlap ``volume_m3``:
-    none, its spring is capped by the step it is given (module docstring)."""
-    return 0.0, 0.0
+    its spring Y·V_u/δ before the cap (``CAPPED``), no dashpot."""
+    return p.yield_base_N_per_m3 * volume_m3 / p.yield_displacement_m, 0.0
 
 
 @njit(cache=True)
@@ -78,6 +84,6 @@ def apply(c, f, params, hist):
         hist[0] = 0.0
         return fn, ftx, fty, ftz, mx, my, mz
     limit = params[0] * paste_overlap_volume(c.u, c.r_i, c.t_i, c.r_j, c.t_j, c.wall)
-    held = yield_element(hist[0], limit, params[1], c.u_dot, c.dt, c.m_eff)
+    held = yield_element(hist[0], limit, params[1], c.u_dot, c.dt, c.m_eff * params[2])
     hist[0] = held
     return fn + held, ftx, fty, ftz, mx, my, mz

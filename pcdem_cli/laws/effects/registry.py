@@ -19,6 +19,7 @@ import numpy as np
 from ..contract import check_effect, check_registry
 from . import (
     capillary,
+    common,
     film_yield,
     lubrication,
     normal_dashpot,
@@ -85,14 +86,29 @@ def pack_effects(enabled: dict, scaling_K: float = 1.0) -> np.ndarray:
 
 
 def step_limits(enabled: dict, volume_m3: float, radius_m: float,
-                scaling_K: float = 1.0) -> tuple[float, float]:
+                scaling_K: float = 1.0, capped: bool = False) -> tuple[float, float]:
     """(stiffness N/m, explicit dashpot N·s/m) the effects of ``{name: validated Params}`` add
     to a contact whose paste overlap is ``volume_m3`` between cores of effective radius
-    ``radius_m`` (a wall's: the particle's), for the engine's stable time step."""
+    ``radius_m`` (a wall's: the particle's), for the engine's stable time step. ``capped``:
+    the springs of the effects whose spring is capped at m_eff·ω² (``CAPPED``, paste_yield)
+    before their cap, alone; else every other effect's (the worst-case step counts the capped
+    ones through the stiffest spring they are capped at)."""
     stiffness = dashpot = 0.0
     for name, params in enabled.items():
         effect = get_effect(name)
+        if getattr(effect, "CAPPED", False) != capped:
+            continue
         k, c = effect.step_limits(scaled(effect, params, scaling_K), volume_m3, radius_m)
         stiffness += k
         dashpot += c
     return stiffness, dashpot
+
+
+def with_frequency_caps(enabled: dict, omega_rad_per_s: float) -> dict:
+    """``enabled`` with the spring of every capped effect whose cap is unset capped at
+    m_eff·ω² (paste_yield): a specimen stage's frequency, ``omega_rad_per_s``."""
+    field = common.CAP_FIELD
+    return {name: (params.model_copy(update={field: omega_rad_per_s})
+                   if field in type(params).model_fields and getattr(params, field) is None
+                   else params)
+            for name, params in enabled.items()}

@@ -32,16 +32,9 @@ from . import observe
 from .numerics import mean_outer_diameter
 from .scene import COMPACTION_SKIN_FRACTION, PLATE, plate, set_inertia_scaling, skin
 from .stage import RunContext, StageClock, base_sample
-from .step import quasi_static_step, stepping
+from .step import contact_tables, quasi_static_step, stage_params
 
 NAME = "compaction"
-#: whether the compaction may take the paste step while no core can touch (``step``). Off:
-#: measured over six G0.22 seeds, it ran 4 % of the compaction's steps (the plate seats within
-#: a second), and it made the approach depend on the step (plate load over the compaction's
-#: 10-14 s +9 % ± 4 % with half the step, against 0 % ± 0 % at one step): at the paste step
-#: the paste yield's spring cap, 0.16·m_eff/Δt², binds on the plate's contacts (docs/run.md,
-#: "Numerics").
-PASTE_STEP = False
 
 
 #: kinetic energy above this fraction of the plate's work means the integration creates energy
@@ -99,16 +92,13 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     preload_displacement = None
     stop_reason = None
     ctx.snapshot(name)
-    paste_steps = 0
-    steps_numerics = stepping(stage_numerics, PASTE_STEP)
+    stage_params(ctx)
+    tables = contact_tables(cfg, ctx.numerics, sim.particles)
     while stop_reason is None:
         if preload_displacement is None and not np.any(sim.wall_history[:, PLATE, 0]):
             follow_bed(sim)
-        sim.dt = quasi_static_step(sim, steps_numerics, comp.sampling_interval_s)
-        before = clock.steps
+        sim.dt = quasi_static_step(sim, stage_numerics, tables, comp.sampling_interval_s)
         ctx.tick(clock, comp.sampling_interval_s)
-        if sim.dt != stage_numerics.dt_s:
-            paste_steps += clock.steps - before
         z = float(sim.walls[PLATE, ORIGIN + 2])
         load = float(sim.reaction[PLATE, 2])
         work += 0.5 * (load + load_prev) * (z_prev - z)
@@ -152,5 +142,4 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
         progress.done()
     ctx.snapshot(name)
     return {"stop_reason": stop_reason, "time_s": clock.time_s, "steps": clock.steps,
-            "steps_at_paste_step": paste_steps,
             "plate_start_z_m": z_start, "preload_displacement_m": preload_displacement}

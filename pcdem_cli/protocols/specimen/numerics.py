@@ -43,13 +43,16 @@ the explicit dashpots of the law and the effects, times the safety factor; or th
 the config. The law and each effect state what they add at a given paste overlap (their
 ``step_limits``; ``laws.effects.registry.step_limits`` sums the effects').
 
-A second step for the quasi-static stages. The core spring k_n,inner is 10-25 times stiffer
-than the stiffest paste spring, but it acts only where two cores (or a core and a wall) touch.
-``dt_paste_s`` is the same bound without the core spring (4-5 times the step), for intervals in
-which no core can touch (``step.quasi_static_step``). The rest and the compaction do not use it
-today (``rest.PASTE_STEP``, ``compaction.PASTE_STEP``): the compaction then depended on the
-step in the convergence check, most likely through the yield spring's cap, which follows the
-step it is given (``laws.effects.paste_yield``; docs/run.md, "Numerics").
+The step of the contacts that exist (``numerics.time_step.from_contacts``, default). The bound
+above is a worst case: the core spring on the lightest scaled particle, held for the whole
+stage, although the core spring acts only where two cores (or a core and a wall) touch and a
+paste spring grows with the paste overlapped. The rest and the compaction instead take, before
+every sampling interval, ``contact_safety`` times the stable step of the contact network as it
+is (``engine.contact_step``: a per-particle bound on its largest eigenvalue over the contacts
+that exist or may form within the interval, core springs counted where cores may touch), and
+no longer than the travel guard allows (``step.quasi_static_step``). The deposition and the
+strike-off keep the worst-case step: particles fall at up to 2 m/s onto the bed, so the
+horizon of any interval reaches core contact somewhere (their cost is a tenth of a run's).
 """
 
 import dataclasses
@@ -76,23 +79,29 @@ class StageNumerics:
     mass_scaling: float
     spring_limit_s: float
     viscous_limit_s: float
-    #: the step while no core can touch another or a wall before the next sample (the rest and
-    #: the compaction, ``step.quasi_static_step``): the same bound without the core spring;
-    #: None: one step throughout
-    dt_paste_s: float | None = None
+    #: ω of the worst-case bound's stiffest spring on its lightest pair (rad/s): the yield
+    #: springs of the stage are capped at m_eff·ω² (paste_yield), whatever step it takes
+    frequency_rad_per_s: float = math.inf
+    #: the fraction of the stable step of the contacts that exist that the stage takes
+    #: (``step.quasi_static_step``); None: ``dt_s`` throughout
+    contact_safety: float | None = None
     #: d̄ of the size-dependent inertia scaling: a particle of outer diameter d takes
     #: max(1, mass_scaling·(d̄/d)²) (``inertia_factors``); None: mass_scaling for every particle
     scaling_diameter_m: float | None = None
 
     def with_step(self, factor: float) -> "StageNumerics":
-        """Both steps times ``factor`` (the convergence check's half step)."""
-        paste = None if self.dt_paste_s is None else factor * self.dt_paste_s
-        return dataclasses.replace(self, dt_s=factor * self.dt_s, dt_paste_s=paste)
+        """The step times ``factor`` (the convergence check's half step): the worst-case step
+        and the fraction of the contacts' stable step alike."""
+        safety = None if self.contact_safety is None else factor * self.contact_safety
+        return dataclasses.replace(self, dt_s=factor * self.dt_s, contact_safety=safety)
 
     def with_inertia(self, factor: float) -> "StageNumerics":
-        """The inertia scaling times ``factor``, both steps times its square root."""
-        return dataclasses.replace(self.with_step(math.sqrt(factor)),
-                                   mass_scaling=factor * self.mass_scaling)
+        """The inertia scaling times ``factor``; the worst-case step times its square root (the
+        contacts' step follows the masses by itself)."""
+        return dataclasses.replace(self, dt_s=math.sqrt(factor) * self.dt_s,
+                                   mass_scaling=factor * self.mass_scaling,
+                                   frequency_rad_per_s=self.frequency_rad_per_s
+                                   / math.sqrt(factor))
 
 
 @dataclass(frozen=True)
@@ -158,10 +167,9 @@ def choose_numerics(cfg: MixConfig, pop: Population,
     f_step = m_scaled / m_min
     compaction = _stage(n.time_step, max(k_core, k_paste) + k_effects, m_min, f_step, eta)
     compaction = dataclasses.replace(compaction, mass_scaling=f, scaling_diameter_m=d_ref)
-    if n.time_step.policy == "auto":
-        paste_only = _stage(n.time_step, k_paste + k_effects, m_min, f_step, eta)
-        compaction = dataclasses.replace(compaction, dt_paste_s=max(paste_only.dt_s,
-                                                                    compaction.dt_s))
+    if n.time_step.policy == "auto" and n.time_step.from_contacts:
+        compaction = dataclasses.replace(compaction,
+                                         contact_safety=n.time_step.contacts_safety_factor)
     return RunNumerics(k_core, k_settle, k_paper, k_core / k_paper, f_max, inertial, settling,
                        strike, compaction)
 
@@ -222,7 +230,9 @@ def _mass_scaling(policy_cfg, rate, d_mean, rho, preload_Pa) -> float:
 def _stage(step_cfg, stiffness, mass_min, scaling, eta) -> StageNumerics:
     bound = stable_time_step(stiffness, mass_min * scaling, step_cfg.safety_factor, eta)
     dt = step_cfg.fixed_s if step_cfg.policy == "fixed" else bound.dt
-    return StageNumerics(float(dt), scaling, bound.spring_limit_s, bound.viscous_limit_s)
+    omega = math.sqrt(stiffness / (0.5 * mass_min * scaling))
+    return StageNumerics(float(dt), scaling, bound.spring_limit_s, bound.viscous_limit_s,
+                         frequency_rad_per_s=omega)
 
 
 def _paste_extremes(cfg: MixConfig, pop: Population) -> tuple[float, float, float]:

@@ -18,16 +18,9 @@ import numpy as np
 from ...engine.simulation import Simulation
 from .scene import set_inertia_scaling
 from .stage import RunContext, StageClock, base_sample
-from .step import quasi_static_step, stepping
+from .step import contact_tables, quasi_static_step, stage_params
 
 NAME = "rest"
-#: whether the rest may take the paste step while no core can touch (``step``). Off: measured
-#: over six G0.22 seeds (benchmarks/convergence_seeds.py), with the rest at the paste step the
-#: compaction after it depended on the step (half the step: plate at the pre-load −2.2 ± 0.8 mm,
-#: stress at strain 0.10 −13 % ± 4 %), while the rest's own settlement did not change; the
-#: likely cause is the paste yield's spring cap, 0.16·m_eff/Δt², which binds at the paste step
-#: on the loaded contacts of the bed (docs/run.md, "Numerics")
-PASTE_STEP = False
 
 
 def surface_layer(sim: Simulation) -> np.ndarray:
@@ -50,7 +43,6 @@ def run(ctx: RunContext) -> dict:
     layer = surface_layer(sim)
     start = surface_height(sim, layer)
     clock = StageClock()
-    paste_steps = 0
     ctx.snapshot(NAME)
     if duration > 0.0:
         stage_numerics = ctx.numerics.compaction
@@ -59,13 +51,11 @@ def run(ctx: RunContext) -> dict:
         set_inertia_scaling(sim, stage_numerics.mass_scaling, stage_numerics.scaling_diameter_m)
         interval = cfg.protocol.compaction.sampling_interval_s
         progress = ctx.progress_for(NAME)
-        steps_numerics = stepping(stage_numerics, PASTE_STEP)
+        stage_params(ctx)
+        tables = contact_tables(cfg, ctx.numerics, sim.particles)
         while clock.time_s < duration - 1e-9:
-            sim.dt = quasi_static_step(sim, steps_numerics, interval)
-            before = clock.steps
+            sim.dt = quasi_static_step(sim, stage_numerics, tables, interval)
             ctx.tick(clock, interval)
-            if sim.dt != stage_numerics.dt_s:
-                paste_steps += clock.steps - before
             sample = base_sample(sim, clock.time_s, ctx.time_s)
             sample["dt_s"] = sim.dt
             sample["surface_height_m"] = surface_height(sim, layer)
@@ -78,7 +68,7 @@ def run(ctx: RunContext) -> dict:
             progress.done()
     ctx.snapshot(NAME)
     end = surface_height(sim, layer)
-    return {"time_s": clock.time_s, "steps": clock.steps, "steps_at_paste_step": paste_steps,
+    return {"time_s": clock.time_s, "steps": clock.steps,
             "surface_layer": int(layer.size),
             "surface_height_start_m": start, "surface_height_end_m": end,
             "settlement_at_rest_m": start - end}

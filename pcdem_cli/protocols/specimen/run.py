@@ -48,7 +48,7 @@ def prepare(cfg: MixConfig, seed: int):
     numerics = choose_numerics(cfg, pop, float(placement.positions_m[:, 2].max()))
     scene = build_scene(cfg, pop, placement)
     sim = build_simulation(cfg, scene, numerics.core_stiffness_settling_N_per_m,
-                           numerics.settling.dt_s)
+                           numerics.settling)
     return pop, numerics, placement, sim
 
 
@@ -107,7 +107,8 @@ def compact_with_law(ctx: RunContext, sim, law: str, pop) -> dict:
     that law's own numerics (a law with an explicit dashpot may need a shorter step)."""
     cfg = ctx.cfg.model_copy(update={"contact": ctx.cfg.contact.model_copy(update={"law": law})})
     numerics = choose_numerics(cfg, pop)
-    sim.set_law(law, law_params(cfg, numerics.core_stiffness_N_per_m))
+    sim.set_law(law, law_params(cfg, numerics.core_stiffness_N_per_m,
+                                numerics.compaction.frequency_rad_per_s))
     twin = RunContext(sim, cfg, numerics, ctx.run_file, ctx.progress)
     twin.time_s = ctx.time_s
     result = compaction.run(twin, pop, comparison_stage(law))

@@ -10,13 +10,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...config.contact import CoreParams
+from ...config.contact import ContactConfig, CoreParams
 from ...config.mix import MixConfig
 from ...engine import walls
 from ...engine.numerics import FIXED_STEP_FIELD, SAFETY_FIELD, HealthLimits
 from ...engine.simulation import Simulation
 from ...engine.state import Particles, spheres
 from ...laws.contact_force import packed_params
+from ...laws.effects.registry import with_frequency_caps
 from ...mix.population import Population
 from ..placement import Placement
 from .numerics import inertia_factors
@@ -78,11 +79,18 @@ def skin(particles: Particles, fraction: float) -> float:
     return fraction * 2.0 * float(particles.outer_radius.min())
 
 
-def law_params(cfg: MixConfig, core_stiffness: float) -> np.ndarray:
-    """The engine's packed row (the law's, then its effects') with the core stiffness the run
-    uses (numerics.choose_numerics)."""
-    contact = cfg.contact.model_copy(update={"core": CoreParams(stiffness_N_per_m=core_stiffness)})
-    return packed_params(contact)
+def stage_contact(cfg: MixConfig, core_stiffness: float, cap_frequency: float) -> ContactConfig:
+    """The contact config of a stage: the core stiffness the run uses
+    (numerics.choose_numerics), and the yield springs capped at m_eff·ω² with the stage's ω,
+    ``cap_frequency`` (rad/s; ``StageNumerics.frequency_rad_per_s``, paste_yield)."""
+    return cfg.contact.model_copy(update={
+        "core": CoreParams(stiffness_N_per_m=core_stiffness),
+        "effects": with_frequency_caps(cfg.contact.effects, cap_frequency)})
+
+
+def law_params(cfg: MixConfig, core_stiffness: float, cap_frequency: float) -> np.ndarray:
+    """The engine's packed row (the law's, then its effects') of the stage's contact config."""
+    return packed_params(stage_contact(cfg, core_stiffness, cap_frequency))
 
 
 def set_inertia_scaling(sim, factor: float, reference_diameter_m: float | None = None) -> None:
@@ -103,10 +111,13 @@ def set_inertia_scaling(sim, factor: float, reference_diameter_m: float | None =
     p.moment_of_inertia[:] = 0.4 * p.mass_gravity * p.outer_radius**2 * factors
 
 
-def build_simulation(cfg: MixConfig, scene: Scene, core_stiffness: float, dt: float):
+def build_simulation(cfg: MixConfig, scene: Scene, core_stiffness: float, stage):
+    """The simulation of ``scene`` at the settling ``stage``'s step and yield cap
+    (``numerics.StageNumerics``)."""
     p = scene.particles
     return Simulation(p, scene.walls, law=cfg.contact.law,
-                      params=law_params(cfg, core_stiffness), dt=dt,
+                      params=law_params(cfg, core_stiffness, stage.frequency_rad_per_s),
+                      dt=stage.dt_s,
                       skin=skin(p, SETTLING_SKIN_FRACTION),
                       limits=HealthLimits(max_overlap_fraction=0.5,
                                           max_speed_m_per_s=MAX_SPEED_M_PER_S,

@@ -1,52 +1,106 @@
-"""Which of a quasi-static stage's two steps applies now (``numerics``: "Two steps").
+"""The step of a quasi-static stage (the rest, the compaction), chosen before every sample.
 
-The core spring may act before the next sample when some pair's paste travel left before its
-cores touch, or some particle's before its core touches a wall, is within what the two can
-close in one sampling interval at their present speeds (``engine.core_gap``).
-``CLOSING_MARGIN`` covers particles that speed up within the interval, ``FLOOR_FRACTION`` of
-the thinnest paste layer a bed at rest (speeds near zero). Checked before every sampling
-interval, so a stage goes back to the paste step when the cores part again.
+With ``StageNumerics.contact_safety`` set (``numerics.time_step.from_contacts``, the default),
+the step is that fraction of the stable step of the contacts that exist
+(``engine.contact_step``), each evaluated where it may be by the end of a horizon of
+``CLOSING_MARGIN`` sampling intervals at its present closing speed (so a core contact that may
+form before the next check is counted before it forms), and no longer than two guards allow:
+
+* travel: no listed pair (or particle and wall) closes by more than ``TRAVEL_FRACTION`` of its
+  paste layers in one step, so the paste force, which grows with the overlap, is walked in
+  small increments whatever the stiffness says (LIGGGHTS' check/timestep/gran, PFC's kinematic
+  limit);
+* skin: no particle moves more than ``SKIN_FRACTION`` of the Verlet skin in one step, half of
+  it at its present speed and half under its weight (g·m/m_inertial: a particle that has lost
+  its contacts falls), so the rebuild test (half the skin, checked every step) is never jumped
+  over.
+
+The interval is then cut into equal steps no longer than that, so samples stay on the press's
+acquisition times. Without ``contact_safety``, ``StageNumerics.dt_s``
+(the worst-case bound) throughout.
 """
 
-import dataclasses
+import math
 
 import numpy as np
 
-from ...engine.core_gap import core_clearance
+from ...config.mix import MixConfig
+from ...engine.contact_step import ContactTables, contact_step_limit
+from ...laws import registry
+from ...laws.effects.registry import step_limits
+from ...laws.geometry import paste_overlap_volume
 from .numerics import StageNumerics
+from .scene import law_params, stage_contact
 
-#: the closing travel allowed for: this many times what the present speeds close in an interval
+#: the horizon over which contacts are evaluated: this many sampling intervals of closing
 CLOSING_MARGIN = 3.0
-#: and at least this fraction of the thinnest paste layer
-FLOOR_FRACTION = 0.1
+#: a step closes no pair by more than this fraction of its paste layers
+TRAVEL_FRACTION = 0.05
+#: a step moves no particle by more than this fraction of the Verlet skin
+SKIN_FRACTION = 0.1
+#: nodes of the spring and dashpot tables over the paste volume
+TABLE_NODES = 257
 
 
-def core_may_touch(sim, interval_s: float) -> bool:
-    """Whether any core may touch another or a wall within the next ``interval_s``.
+def stage_params(ctx) -> None:
+    """Give the simulation of ``ctx`` the compaction's contact row (core stiffness, yield cap),
+    which the rest and the compaction share."""
+    n = ctx.numerics
+    ctx.sim.params[:] = law_params(ctx.cfg, n.core_stiffness_N_per_m,
+                                   n.compaction.frequency_rad_per_s)
 
-    Only listed pairs and near walls are looked at; a pair that is not listed is more than the
-    Verlet skin apart, so it counts only if the fastest particle could cover the skin over the
-    horizon, which is then answered "may touch"."""
+
+def contact_tables(cfg: MixConfig, numerics, particles) -> ContactTables:
+    """The tables ``engine.contact_step`` takes for the compaction's contacts (``numerics``: a
+    ``RunNumerics``): the stiffest normal spring and the explicit dashpot of the law and its
+    uncapped effects, and the capped effects' springs before their cap (their ``step_limits``),
+    at V_u = k·dv up to full paste overlap of the largest of ``particles`` (pair or wall)."""
+    stage = numerics.compaction
+    core_stiffness = numerics.core_stiffness_N_per_m
+    contact = stage_contact(cfg, core_stiffness, stage.frequency_rad_per_s)
+    law = registry.get_law(contact.law)
+    row = law.pack(contact)
+    big = int(np.argmax(particles.outer_radius))
+    r, t = float(particles.core_radius[big]), float(particles.layer_thickness[big])
+    v_max = max(paste_overlap_volume(2.0 * t, r, t, r, t, False),
+                paste_overlap_volume(t, r, t, 0.0, 0.0, True))
+    volumes = np.linspace(0.0, v_max, TABLE_NODES)
+    spring, dashpot, capped = (np.zeros(TABLE_NODES) for _ in range(3))
+    for k, v in enumerate(volumes):
+        k_law, c_law = law.step_limits(row, float(v))
+        # R* of the cores at a wall (the particle's radius): the largest a contact has
+        k_eff, c_eff = step_limits(contact.effects, float(v), r, contact.scaling_K)
+        k_cap, c_cap = step_limits(contact.effects, float(v), r, contact.scaling_K, capped=True)
+        spring[k], dashpot[k], capped[k] = k_law + k_eff, c_law + c_eff + c_cap, k_cap
+    return ContactTables(float(volumes[1]), spring, dashpot, capped,
+                         stage.frequency_rad_per_s**2, float(core_stiffness))
+
+
+def contact_step(sim, stage: StageNumerics, tables, interval_s: float) -> float:
+    """``stage.contact_safety`` times the contacts' stable step, within the guards and the
+    interval (module docstring)."""
+    stable, travel = contact_step_limit(sim, tables, CLOSING_MARGIN * interval_s,
+                                        TRAVEL_FRACTION)
+    return min(stage.contact_safety * stable, travel, skin_step(sim), interval_s)
+
+
+def skin_step(sim) -> float:
+    """The longest step in which no particle moves more than ``SKIN_FRACTION`` of the skin:
+    half of it at the present speeds (v·dt), half under the weight (a·dt²)."""
     p = sim.particles
     if p.n == 0:
-        return False
-    horizon = CLOSING_MARGIN * interval_s
+        return math.inf
+    budget = 0.5 * SKIN_FRACTION * sim.skin
     fastest = float(np.sqrt((p.velocity**2).sum(axis=1).max()))
-    if 2.0 * fastest * horizon >= sim.skin:
-        return True
-    floor = FLOOR_FRACTION * float(p.layer_thickness.min())
-    return core_clearance(sim, horizon) <= floor
+    accel = float(np.linalg.norm(sim.gravity)) * float((p.mass_gravity / p.mass_inertial).max())
+    by_speed = budget / fastest if fastest > 0.0 else math.inf
+    by_weight = math.sqrt(budget / accel) if accel > 0.0 else math.inf
+    return min(by_speed, by_weight)
 
 
-def stepping(stage: StageNumerics, paste_step: bool) -> StageNumerics:
-    """The numerics a stage steps with: ``stage`` if it may take the paste step, else the same
-    with one step throughout (the stages' ``PASTE_STEP``)."""
-    return stage if paste_step else dataclasses.replace(stage, dt_paste_s=None)
-
-
-def quasi_static_step(sim, stage: StageNumerics, interval_s: float) -> float:
-    """The step for the next ``interval_s``: ``stage.dt_paste_s`` while no core may touch,
-    else ``stage.dt_s``."""
-    if stage.dt_paste_s is None or core_may_touch(sim, interval_s):
+def quasi_static_step(sim, stage: StageNumerics, tables, interval_s: float) -> float:
+    """The step for the next ``interval_s``: from the contacts when the stage says so, else
+    the stage's worst-case step."""
+    if stage.contact_safety is None:
         return stage.dt_s
-    return stage.dt_paste_s
+    return interval_s / math.ceil(interval_s / contact_step(sim, stage, tables, interval_s))

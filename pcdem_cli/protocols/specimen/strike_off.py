@@ -30,7 +30,7 @@ def stiffen(ctx: RunContext, fraction: float) -> None:
     # below the stiffness the settling step was chosen for
     reference = k1 / n.strike_off.mass_scaling
     set_inertia_scaling(ctx.sim, min(max(1.0, k / reference), n.strike_off.mass_scaling))
-    ctx.sim.params[:] = law_params(ctx.cfg, k)
+    ctx.sim.params[:] = law_params(ctx.cfg, k, n.strike_off.frequency_rad_per_s)
 
 
 def run(ctx: RunContext) -> dict:
