@@ -9,8 +9,8 @@ cache; a first call compiles), interleaved (G0.22, Ca0.29, G0.22, ...) so that t
 shared machine hits every config alike, once per thread count of ``--threads`` (default: the
 run's default, every core). Prints per config the median whole-process wall time (its range),
 the median wall time of each stage with its steps and particle-steps per second (from the
-specimen's summary.json: ``stages.<stage>.wall_s``), and the budget: G0.22 ≤ 20 s and
-Ca0.29 ≤ 120 s on a 2-core machine with the shipped defaults.
+specimen's summary.json: ``stages.<stage>.wall_s``), and the budget: G0.22 ≤ 12 s and
+Ca0.29 ≤ 90 s on a 2-core machine with the shipped defaults.
 
 ``--law-cost`` deposits and strikes off one specimen of each config in this process and times
 the engine's pair kernel on its struck-off pair list (positions frozen, the contact histories
@@ -26,7 +26,7 @@ import sys
 import time
 from pathlib import Path
 
-BUDGET_S = {"G022": 20.0, "Ca029": 120.0}
+BUDGET_S = {"G022": 12.0, "Ca029": 90.0}  # the main job in minutes (docs/run.md, "Cost")
 STAGES = ("deposition", "strike_off", "rest", "compaction")
 
 
@@ -92,7 +92,8 @@ def law_cost(config: Path, blocks: int = 7, steps: int = 100) -> None:
     def per_step(law: str, effects: bool) -> float:
         contact = cfg.contact.model_copy(update={"law": law, **({} if effects else
                                                                 {"effects": {}})})
-        params = law_params(cfg.model_copy(update={"contact": contact}), k_core)
+        params = law_params(cfg.model_copy(update={"contact": contact}), k_core,
+                            numerics.compaction.frequency_rad_per_s)
         n_hist = contact_force.history_width(law, params)
         if law == cfg.contact.law:
             history = sim.history[:, :n_hist].copy()

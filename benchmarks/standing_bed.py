@@ -21,7 +21,6 @@ from pathlib import Path
 from pcdem_cli.config import load_config
 from pcdem_cli.protocols.specimen import deposition, rest, strike_off
 from pcdem_cli.protocols.specimen.run import prepare
-from pcdem_cli.protocols.specimen.scene import law_params
 from pcdem_cli.protocols.specimen.stage import RunContext
 
 UNSCALED_TANGENTIAL = 1.0e6  # Table 3's Yield, N/m³, before K
@@ -65,7 +64,7 @@ def main() -> None:
         variant = variant.model_copy(update={"protocol": variant.protocol.model_copy(
             update={"rest_s": args.rest})})
         twin = copy.deepcopy(sim)
-        twin.params[:] = law_params(variant, numerics.core_stiffness_N_per_m)
+        # rest.run gives the twin the variant's contact row (its stage_params)
         started = time.perf_counter()
         result = rest.run(RunContext(twin, variant, numerics))
         print(f"| {label} | {result['settlement_at_rest_m'] * 1e3:.3f} | "

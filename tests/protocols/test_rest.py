@@ -35,13 +35,14 @@ def _with_rest(cfg, seconds):
 
 def _column(cfg, n: int, seconds: float, dt: float = 1.0e-4):
     """A column of ``n`` coated G0.22 particles on the bottom, touching, left under gravity
-    for ``seconds``; returns (the top particle's drop (m), one particle's weight (N))."""
+    for ``seconds``, the yield springs capped where the step puts the stiffest spring
+    (ω·Δt = 0.4); returns (the top particle's drop (m), one particle's weight (N))."""
     outer = RADIUS + LAYER
     z = outer + 2.0 * outer * np.arange(n)
     p = spheres(np.column_stack([np.zeros(n), np.zeros(n), z]), RADIUS, 2570.0,
                 layer_thickness=LAYER, layer_density=2100.0)
     sim = Simulation(p, [disk((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), 0.1)], law=cfg.contact.law,
-                     params=law_params(cfg, 3.0e6), dt=dt, skin=2.0e-3)
+                     params=law_params(cfg, 3.0e6, 0.4 / dt), dt=dt, skin=2.0e-3)
     sim.run(int(round(seconds / dt)))
     return z[-1] - float(sim.particles.position[:, 2].max()), float(p.mass_gravity[0]) * 9.81
 
@@ -108,8 +109,8 @@ def test_a_coated_particle_dropped_at_pour_speed_does_not_bounce(small_cfg):
                 layer_thickness=layer, layer_density=2100.0)
     p.velocity[0, 2] = -speed
     sim = Simulation(p, [disk((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), 0.1)],
-                     law=small_cfg.contact.law, params=law_params(small_cfg, 1.2e4), dt=6.0e-6,
-                     skin=2.0e-3)
+                     law=small_cfg.contact.law,
+                     params=law_params(small_cfg, 1.2e4, 0.4 / 6.0e-6), dt=6.0e-6, skin=2.0e-3)
     overlap, rising = [], []
     for _ in range(5000):  # 0.3 s: the impact and what follows
         sim.run(10)

@@ -69,6 +69,18 @@ def stop_criterion(comp, load: float, after_preload_m: float, z: float, floor: f
     return None
 
 
+def travel_done(travel_m: float, preload_displacement_m, z_start_m: float, height_m: float,
+                comp) -> float:
+    """The fraction of the plate's travel done, for the progress's ETA: the plate moves at a
+    set speed, so its travel, not the strain (0 until the pre-load), measures the time left.
+    Before the pre-load the travel still to come to it is unknown and counted as none: the
+    estimate then errs short, by the approach left, never by hours."""
+    if preload_displacement_m is None:
+        return travel_m / (travel_m + comp.stop_displacement_m)
+    to_preload = preload_displacement_m - (height_m - z_start_m)
+    return travel_m / (to_preload + comp.stop_displacement_m)
+
+
 def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     """Compact the specimen of ``ctx``; ``name`` is the stage's name in the record."""
     sim, cfg = ctx.sim, ctx.cfg
@@ -135,7 +147,8 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
             ctx.snapshot(name)
             next_snapshot += cfg.numerics.output.snapshot_interval_s
         if progress is not None:
-            done = max(load / comp.stop_load_N, strain * height / comp.stop_displacement_m)
+            done = travel_done(z_start - z, preload_displacement, z_start, height, comp)
+            done = max(done, load / comp.stop_load_N)
             progress.update(1.0 if stop_reason else min(done, 0.999), clock.steps,
                             t_s=clock.time_s, strain=strain, stress_MPa=stress * MPA_PER_PA)
     if progress is not None:

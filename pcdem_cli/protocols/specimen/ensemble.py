@@ -1,9 +1,12 @@
 """Several specimens of one config (seeds seed, seed + 1, ...), on all cores.
 
-One specimen uses every Numba thread in this process. Several run in worker processes with one
-Numba thread each (specimens are independent, so processes scale better than threads and
-never oversubscribe the cores). Each specimen writes its own folder
-``specimens/seed_<s>/``; the run folder's ``run.h5`` links them (HDF5 external links), so one
+One specimen uses every Numba thread in this process. Several run in worker processes, in
+rounds (``schedule``): as many specimens as cores at one Numba thread each (specimens are
+independent, so processes scale better than threads and never oversubscribe the cores), then
+the specimens left over share every core, each with its part of the threads, so that no core
+idles while work remains (three Ca0.29 specimens on two cores: two at a time, then the third on
+both cores, instead of the third alone on one core while the other idles). Each specimen
+writes its own folder ``specimens/seed_<s>/``; the run folder's ``run.h5`` links them (HDF5 external links), so one
 file opens every specimen.
 """
 
@@ -28,9 +31,23 @@ def _progress(label: str, interval_s: float, stage: str) -> Progress:
     return Progress(f"{label}{stage}", interval_s=interval_s)
 
 
+def schedule(seeds: list[int], cores: int) -> list[list[tuple[int, int]]]:
+    """Rounds of (seed, Numba threads), run one round after the other: full rounds of ``cores``
+    specimens at one thread each, then the r < ``cores`` specimens left with the cores shared
+    among them (``cores // r`` threads each, the first ``cores % r`` one more)."""
+    cores = max(1, cores)
+    full = len(seeds) - len(seeds) % cores
+    rounds = [[(s, 1) for s in seeds[k:k + cores]] for k in range(0, full, cores)]
+    left = seeds[full:]
+    if left:
+        base, extra = divmod(cores, len(left))
+        rounds.append([(s, base + (1 if k < extra else 0)) for k, s in enumerate(left)])
+    return rounds
+
+
 def _run_in_worker(cfg: MixConfig, seed: int, out_dir: Path, config_path: str, quiet: bool,
-                   compare_laws: tuple[str, ...]):
-    numba.set_num_threads(1)
+                   compare_laws: tuple[str, ...], threads: int = 1):
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
     progress = None if quiet else functools.partial(_progress, f"seed {seed} ", 10.0)
     return run_specimen(cfg, seed, specimen_dir(out_dir, seed), config_path, progress,
                         compare_laws)
@@ -41,8 +58,8 @@ def run_specimens(cfg: MixConfig, seeds: list[int], out_dir: Path, config_path: 
                   compare_laws: tuple[str, ...] = ()) -> list[dict]:
     """Run every seed; returns their summaries in seed order."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    workers = min(len(seeds), workers or os.cpu_count() or 1)
-    if workers <= 1 or len(seeds) == 1:
+    cores = workers or os.cpu_count() or 1
+    if cores <= 1 or len(seeds) == 1:
         summaries = []
         for seed in seeds:
             progress = None if quiet else functools.partial(
@@ -50,10 +67,13 @@ def run_specimens(cfg: MixConfig, seeds: list[int], out_dir: Path, config_path: 
             summaries.append(run_specimen(cfg, seed, specimen_dir(out_dir, seed), config_path,
                                           progress, compare_laws))
     else:
-        with worker_pool(workers) as pool:
-            futures = [pool.submit(_run_in_worker, cfg, s, out_dir, config_path, quiet,
-                                   compare_laws) for s in seeds]
-            summaries = [f.result() for f in futures]
+        by_seed = {}
+        with worker_pool(min(len(seeds), cores)) as pool:
+            for round_ in schedule(seeds, cores):
+                futures = {s: pool.submit(_run_in_worker, cfg, s, out_dir, config_path, quiet,
+                                          compare_laws, threads) for s, threads in round_}
+                by_seed.update({s: f.result() for s, f in futures.items()})
+        summaries = [by_seed[s] for s in seeds]
     link_specimens(out_dir, seeds)
     return summaries
 

@@ -85,8 +85,9 @@ def _run_specimen(cfg, seed, out_dir, config_path, progress, compare_laws) -> di
     for stage in [s.NAME for s in STAGES] + [comparison_stage(law) for law in compare_laws]:
         write_xdmf(h5_path, stage, out_dir / f"{stage}.xmf")
     series = read_series(h5_path, compaction.NAME)
+    rested = read_series(h5_path, rest.NAME) if cfg.protocol.rest_s > 0.0 else None
     summary = specimen_summary(cfg, seed, config_path, placement.positions_m.shape[0], numerics,
-                               results, series, sim, time.perf_counter() - started)
+                               results, series, sim, time.perf_counter() - started, rested)
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
     return summary
 
@@ -116,8 +117,16 @@ def compact_with_law(ctx: RunContext, sim, law: str, pop) -> dict:
     return result
 
 
+def steps_taken(series) -> dict | None:
+    """The steps a quasi-static stage took, per sample (``dt_s``): smallest and median, s."""
+    if series is None or "dt_s" not in series or not series["dt_s"].size:
+        return None
+    return {"dt_min_s": float(series["dt_s"].min()),
+            "dt_median_s": float(np.median(series["dt_s"]))}
+
+
 def specimen_summary(cfg, seed, config_path, n_poured, numerics, results, series, sim,
-                     wall_time) -> dict:
+                     wall_time, rest_series=None) -> dict:
     curve = simulated_curve(series, press_test(cfg))
     so, comp = results[strike_off.NAME], results[compaction.NAME]
     preload_m = comp["preload_displacement_m"]
@@ -147,9 +156,14 @@ def specimen_summary(cfg, seed, config_path, n_poured, numerics, results, series
             if loaded.any() else None,
             "kinetic_to_work_max": float(np.nanmax(series["kinetic_to_work"][loaded]))
             if loaded.any() else None,
+            "kinetic_ratio_max_rest": None if rest_series is None
+            else float(rest_series["kinetic_ratio"].max()),
         },
         "numerics": {
             "dt_s": numerics.compaction.dt_s,
+            "contact_safety": numerics.compaction.contact_safety,
+            "dt_compaction": steps_taken(series),
+            "dt_rest": steps_taken(rest_series),
             "dt_settling_s": numerics.settling.dt_s,
             "dt_strike_off_s": numerics.strike_off.dt_s,
             "mass_scaling_strike_off": numerics.strike_off.mass_scaling,
