@@ -6,8 +6,8 @@ independent, so processes scale better than threads and never oversubscribe the 
 the specimens left over share every core, each with its part of the threads, so that no core
 idles while work remains (three Ca0.29 specimens on two cores: two at a time, then the third on
 both cores, instead of the third alone on one core while the other idles). Each specimen
-writes its own folder ``specimens/seed_<s>/``; the run folder's ``run.h5`` links them (HDF5 external links), so one
-file opens every specimen.
+writes its own folder ``specimens/seed_<s>/``; the run folder's ``run.h5`` links them (HDF5
+external links), so one file opens every specimen.
 """
 
 import functools
