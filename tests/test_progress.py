@@ -2,6 +2,8 @@
 
 import io
 
+import pytest
+
 from pcdem_cli.progress import Progress, format_seconds
 
 
@@ -58,3 +60,20 @@ def test_task_progress_weighs_the_fraction_by_the_estimated_costs(capsys):
     counted = TaskProgress("sweep", 2, 0)
     counted({short: "done"}, 2)
     assert "[sweep]  50.0 %  done 1/2" in capsys.readouterr().err
+
+
+def test_the_compaction_counts_its_progress_by_the_plate_travel_not_the_strain():
+    """The plate moves at a set speed, so the ETA follows its travel: before the pre-load the
+    strain is 0, and the travel still to come to the pre-load is counted as none (short, by
+    the approach left, never by hours); after it, the travel over its full length."""
+    from types import SimpleNamespace
+
+    from pcdem_cli.protocols.specimen.compaction import travel_done
+
+    comp = SimpleNamespace(stop_displacement_m=0.040)
+    # 10 mm travelled, the pre-load not met: 10 / (10 + 40)
+    assert travel_done(0.010, None, 0.199, 0.200, comp) == pytest.approx(0.2)
+    # the plate started 1 mm below the mould top, met the pre-load 16 mm below it (15 mm of
+    # travel) and has travelled 35 mm: 35 / (15 + 40)
+    assert travel_done(0.035, 0.016, 0.199, 0.200, comp) == pytest.approx(35.0 / 55.0)
+    assert travel_done(0.055, 0.016, 0.199, 0.200, comp) == pytest.approx(1.0)

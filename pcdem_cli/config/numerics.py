@@ -40,7 +40,7 @@ class TimeStepConfig(StrictModel):
         "false: the worst-case bound above throughout (docs/run.md, Numerics)",
     )
     contacts_safety_factor: float = Field(
-        0.8, gt=0.0, lt=1.0,
+        0.5, gt=0.0, lt=1.0,
         description="fraction of the contacts' stable step taken when from_contacts is on (the "
         "bound is an upper bound on the largest eigenvalue, not an estimate)",
     )
