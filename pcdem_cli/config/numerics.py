@@ -44,6 +44,12 @@ class TimeStepConfig(StrictModel):
         description="fraction of the contacts' stable step taken when from_contacts is on (the "
         "bound is an upper bound on the largest eigenvalue, not an estimate)",
     )
+    worst_case_floor: bool = Field(
+        True,
+        description="with from_contacts: never a shorter step than the worst-case bound, which "
+        "was measured stable and converged (the contacts' bound overestimates the network's "
+        "largest eigenvalue about threefold; docs/run.md, Numerics)",
+    )
 
     @model_validator(mode="after")
     def _fixed_needs_value(self):

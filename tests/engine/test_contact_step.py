@@ -191,12 +191,15 @@ def test_a_pair_driven_into_core_contact_at_the_press_speed_meets_it_at_the_core
 
 def test_a_stage_without_the_contact_safety_keeps_its_worst_case_step():
     sim = _pair_sim(-0.3e-3)
-    stage = StageNumerics(dt_s=1e-4, mass_scaling=1.0, spring_limit_s=5e-4,
+    stage = StageNumerics(dt_s=1e-3, mass_scaling=1.0, spring_limit_s=5e-3,
                           viscous_limit_s=math.inf)
-    assert step.quasi_static_step(sim, stage, _tables(), 0.2) == 1e-4
+    assert step.quasi_static_step(sim, stage, _tables(), 0.2) == 1e-3
     on = dataclasses.replace(stage, contact_safety=0.5)
     dt = step.quasi_static_step(sim, on, _tables(), 0.2)
     assert 0.2 / dt == pytest.approx(round(0.2 / dt), rel=1e-12)  # whole steps per interval
+    assert dt < 1e-3  # this stiff pair asks for less than the worst case gives ...
+    floored = dataclasses.replace(on, worst_case_floor=True)
+    assert step.quasi_static_step(sim, floored, _tables(), 0.2) == pytest.approx(1e-3)  # floor
 
 
 def test_the_convergence_variants_scale_the_step_not_the_frequency():

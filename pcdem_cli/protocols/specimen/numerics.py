@@ -85,6 +85,8 @@ class StageNumerics:
     #: the fraction of the stable step of the contacts that exist that the stage takes
     #: (``step.quasi_static_step``); None: ``dt_s`` throughout
     contact_safety: float | None = None
+    #: never shorter than ``dt_s`` while stepping from the contacts
+    worst_case_floor: bool = False
     #: d̄ of the size-dependent inertia scaling: a particle of outer diameter d takes
     #: max(1, mass_scaling·(d̄/d)²) (``inertia_factors``); None: mass_scaling for every particle
     scaling_diameter_m: float | None = None
@@ -169,7 +171,8 @@ def choose_numerics(cfg: MixConfig, pop: Population,
     compaction = dataclasses.replace(compaction, mass_scaling=f, scaling_diameter_m=d_ref)
     if n.time_step.policy == "auto" and n.time_step.from_contacts:
         compaction = dataclasses.replace(compaction,
-                                         contact_safety=n.time_step.contacts_safety_factor)
+                                         contact_safety=n.time_step.contacts_safety_factor,
+                                         worst_case_floor=n.time_step.worst_case_floor)
     return RunNumerics(k_core, k_settle, k_paper, k_core / k_paper, f_max, inertial, settling,
                        strike, compaction)
 

@@ -15,6 +15,13 @@ form before the next check is counted before it forms), and no longer than two g
   its contacts falls), so the rebuild test (half the skin, checked every step) is never jumped
   over.
 
+With ``StageNumerics.worst_case_floor`` (``numerics.time_step.worst_case_floor``, default) the
+step is never shorter than the worst-case step, which was measured stable and converged over six
+seeds: the bound is an upper bound on the network's largest eigenvalue, about three times the
+exact one in a loaded G0.22 bed (benchmarks/stability_margin.py: 0.49-0.60 against 0.30-0.34
+of the limit at the worst-case step), so under the press, where the yield springs at their
+cap make it shorter than the worst case, it would only add steps (docs/run.md, "Numerics").
+
 The interval is then cut into equal steps no longer than that, so samples stay on the press's
 acquisition times. Without ``contact_safety``, ``StageNumerics.dt_s``
 (the worst-case bound) throughout.
@@ -78,10 +85,12 @@ def contact_tables(cfg: MixConfig, numerics, particles) -> ContactTables:
 
 def contact_step(sim, stage: StageNumerics, tables, interval_s: float) -> float:
     """``stage.contact_safety`` times the contacts' stable step, within the guards and the
-    interval (module docstring)."""
+    interval, and, with ``stage.worst_case_floor``, never shorter than the worst-case step
+    (module docstring)."""
     stable, travel = contact_step_limit(sim, tables, CLOSING_MARGIN * interval_s,
                                         TRAVEL_FRACTION)
-    return min(stage.contact_safety * stable, travel, skin_step(sim), interval_s)
+    dt = min(stage.contact_safety * stable, travel, skin_step(sim), interval_s)
+    return max(dt, stage.dt_s) if stage.worst_case_floor else dt
 
 
 def skin_step(sim) -> float:
