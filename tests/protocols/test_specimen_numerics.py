@@ -178,6 +178,7 @@ def test_the_quasi_static_stages_take_the_step_of_the_contacts_that_exist():
     that of the worst-case step's stiffest spring on its lightest pair, whichever is used."""
     cfg, pop, num = _numerics()
     assert num.compaction.contact_safety == cfg.numerics.time_step.contacts_safety_factor
+    assert num.compaction.worst_case_floor  # never shorter than the worst case, by default
     assert num.settling.contact_safety is None and num.strike_off.contact_safety is None
     _, _, worst = _numerics(changes={"numerics": {"time_step": {"from_contacts": False}}})
     assert worst.compaction.contact_safety is None

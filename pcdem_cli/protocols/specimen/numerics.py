@@ -51,9 +51,9 @@ every sampling interval, ``contact_safety`` times the stable step of the contact
 is (``engine.contact_step``: a per-particle bound on its largest eigenvalue over the contacts
 that exist or may form within the interval, core springs counted where cores may touch), no
 longer than the travel guard allows and, by default, never shorter than the worst-case step
-(``step.quasi_static_step``). The deposition and the
-strike-off keep the worst-case step: particles fall at up to 2 m/s onto the bed, so the
-horizon of any interval reaches core contact somewhere (their cost is a tenth of a run's).
+(``step.quasi_static_step``). The deposition and the strike-off keep the worst-case step:
+particles fall at up to 2 m/s onto the bed, so the horizon of any interval reaches core
+contact somewhere (their cost is a tenth of a run's).
 """
 
 import dataclasses
