@@ -17,9 +17,10 @@ form before the next check is counted before it forms), and no longer than two g
 
 With ``StageNumerics.worst_case_floor`` (``numerics.time_step.worst_case_floor``, default) the
 step is never shorter than the worst-case step, which was measured stable and converged over six
-seeds: the bound is an upper bound on the network's largest eigenvalue, about three times the
-exact one in a loaded G0.22 bed (benchmarks/stability_margin.py: 0.49-0.60 against 0.30-0.34
-of the limit at the worst-case step), so under the press, where the yield springs at their
+seeds: the bound is an upper bound on the network's largest eigenvalue (such per-particle sums
+were about three times the exact one in a loaded G0.22 bed, measured before without the yield
+springs: benchmarks/stability_margin.py, 0.49-0.60 against 0.30-0.34 of the limit at the
+worst-case step), so under the press, where the yield springs at their
 cap make it shorter than the worst case, it would only add steps (docs/run.md, "Numerics").
 
 The interval is then cut into equal steps no longer than that, so samples stay on the press's
