@@ -92,6 +92,15 @@ TWO_SPHERE = {
     "film_yield": Candidate("film_yield", (
         FittedField("yield_stress_Pa", -3.0, 4.0),
         FittedField("yield_displacement_m", -7.0, -3.5, start=-5.0))),
+    # the two films as one paste: k over lubrication's μ range, n from strongly thinning to
+    # mildly thickening (started at the Newtonian 1, where the film is lubrication's), τ_y
+    # over film_yield's range; the cut-off and δ as theirs
+    "herschel_bulkley": Candidate("herschel_bulkley", (
+        FittedField("consistency_Pa_s_n", -3.0, 3.0),
+        FittedField("flow_index", 0.2, 1.5, log=False, start=1.0),
+        FittedField("yield_stress_Pa", -3.0, 4.0),
+        FittedField("min_gap_m", -6.0, -3.3, start=math.log10(5e-5)),
+        FittedField("yield_displacement_m", -7.0, -3.5, start=-5.0))),
 }
 
 
@@ -124,6 +133,10 @@ SPECIMEN = {
     "film_yield": Candidate("film_yield", (FittedField("yield_stress_Pa", 1.0, 4.5),)),
     "lubrication": Candidate("lubrication", (FittedField("viscosity_Pa_s", -2.0, 2.0),)),
     "layer_bearing": Candidate("layer_bearing", (FittedField("yield_stress_Pa", 1.0, 4.5),)),
+    # one magnitude, as every specimen candidate: the consistency over lubrication's range,
+    # the flow index fixed at a thinning 0.5 and no yield stress (film_yield is a candidate)
+    "herschel_bulkley": Candidate("herschel_bulkley", (
+        FittedField("consistency_Pa_s_n", -2.0, 2.0),), {"flow_index": 0.5}),
 }
 
 

@@ -268,6 +268,7 @@ def test_every_effect_states_what_it_adds_to_the_stable_step():
         "lubrication": {"viscosity_Pa_s": 2.0, "min_gap_m": 4e-5},
         "film_yield": {"yield_stress_Pa": 40.0},
         "layer_bearing": {"yield_stress_Pa": 40.0},
+        "herschel_bulkley": {"consistency_Pa_s_n": 2.0, "min_gap_m": 4e-5},
         "rolling_resistance": {"coefficient": 0.1, "tangential_stiffness_N_per_m": 2e3},
     }
     values = {"normal_dashpot": (0.0, 3.0),
@@ -279,6 +280,9 @@ def test_every_effect_states_what_it_adds_to_the_stable_step():
               "lubrication": (0.0, 6.0 * math.pi * 2.0 * radius**2 / 4e-5),  # at the cut-off
               "film_yield": (math.inf, 0.0),  # unbounded before its cap (the gap, not V_u)
               "layer_bearing": (math.inf, 0.0),  # likewise (the contact disc, not V_u)
+              # its yield spring likewise; its Newtonian film at the cut-off, ending at 2R*
+              "herschel_bulkley": (math.inf, 6.0 * math.pi * 2.0 * radius**2 / 4e-5
+                                   * (1 - 4e-5 / (2 * radius)) ** 2),
               "rolling_resistance": (2.5 * 2e3, 0.0)}
     assert set(expected) == set(registry.effect_names())
     totals = {False: [0.0, 0.0], True: [0.0, 0.0]}  # the uncapped effects', the capped ones'
@@ -293,7 +297,7 @@ def test_every_effect_states_what_it_adds_to_the_stable_step():
         assert registry.step_limits(enabled, volume, radius, capped=capped) == pytest.approx(
             tuple(total), rel=1e-12)
     assert {n for n in expected if getattr(registry.get_effect(n), "CAPPED", False)} == {
-        "paste_yield", "film_yield", "layer_bearing"}
+        "paste_yield", "film_yield", "layer_bearing", "herschel_bulkley"}
 
 
 def test_a_stage_caps_every_unset_yield_spring_at_its_frequency():

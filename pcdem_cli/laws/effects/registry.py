@@ -21,6 +21,7 @@ from . import (
     capillary,
     common,
     film_yield,
+    herschel_bulkley,
     layer_bearing,
     lubrication,
     normal_dashpot,
@@ -34,7 +35,7 @@ from . import (
 #: the normal force with every other effect in it.
 EFFECTS: tuple[ModuleType, ...] = (normal_dashpot, paste_yield, shear_thinning, capillary,
                                    wall_adhesion, lubrication, film_yield, layer_bearing,
-                                   rolling_resistance)
+                                   herschel_bulkley, rolling_resistance)
 check_registry(EFFECTS, check_effect)
 HEADER = 2  # floats per effect in the header: parameter offset, history offset
 

@@ -250,6 +250,9 @@ def _paste_extremes(cfg: MixConfig, pop: Population) -> tuple[float, float, floa
                  paste_overlap_volume(t, r, t, 0.0, 0.0, True))
     # R* of the cores at a wall (the particle's radius): the largest a contact of this class has
     k_effects, c_effects = step_limits(cfg.contact.effects, volume, r, cfg.contact.scaling_K)
+    # a capped effect's dashpot is not capped (herschel_bulkley's film): it counts here too
+    c_effects += step_limits(cfg.contact.effects, volume, r, cfg.contact.scaling_K,
+                             capped=True)[1]
     law = registry.get_law(cfg.contact.law)
     k_law, c_law = law.step_limits(law.pack(cfg.contact), volume)
     return k_law, c_law + c_effects, k_effects
