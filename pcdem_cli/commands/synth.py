@@ -30,6 +30,14 @@ def shyshko(
     meniscus: float = typer.Option(0.0, "--meniscus", min=0.0, help="--model squeeze_flow: "
                                    "γ cos θ (N/m) of the bridge's meniscus (Willett et al. "
                                    "2000; water 0.072); 0: none"),
+    flow_index: float = typer.Option(1.0, "--flow-index", min=0.1, max=2.0, help="--model "
+                                     "squeeze_flow: n of a power-law (Herschel-Bulkley) "
+                                     "liquid; 1: Bingham"),
+    consistency: float | None = typer.Option(None, "--consistency", min=0.0, help="--model "
+                                             "squeeze_flow: k (Pa·sⁿ; with n = 1 the plastic "
+                                             "viscosity, Pa·s); default: Carbopol's 4.9"),
+    yield_stress: float | None = typer.Option(None, "--yield-stress", min=0.0, help="--model "
+                                              "squeeze_flow: τ_y (Pa); default: Carbopol's 42"),
 ) -> None:
     """Two-sphere test (paper §5) data: CSV, recipe and plot.
 
@@ -47,6 +55,12 @@ def shyshko(
     if meniscus > 0.0 and (effect or model == "pcdem"):
         raise UserError("--meniscus is the squeeze-flow model's; with --model pcdem use "
                         "--effect capillary=GAMMA")
+    liquid = {k: v for k, v in (("flow_index", flow_index), ("viscosity_Pa_s", consistency),
+                                ("yield_stress_Pa", yield_stress))
+              if v is not None and not (k == "flow_index" and v == 1.0)}
+    if liquid and (effect or model == "pcdem"):
+        raise UserError("--flow-index, --consistency and --yield-stress are the squeeze-flow "
+                        "model's; with --model pcdem use --effect herschel_bulkley.FIELD=VALUE")
     if effect or model == "pcdem":
         from ..synth.two_sphere_model import ModelRecipe, make_model_data, parse_effects
 
@@ -55,11 +69,14 @@ def shyshko(
         meta = {"model": "pcdem", "recipe": recipe.describe(), "versions": versions()}
         title = "pcdem model" + (f" + {', '.join(recipe.effects)}" if recipe.effects else "")
     else:
-        reference = ReferenceRecipe(seed=seed, surface_tension_N_per_m=meniscus)
+        reference = ReferenceRecipe(seed=seed, surface_tension_N_per_m=meniscus, **liquid)
         data = make_reference(reference)
         meta = {"model": "squeeze_flow", "recipe": reference.describe(), "versions": versions()}
-        title = "Reference two-sphere data (squeeze flow" + (
-            f", meniscus γ = {meniscus:g} N/m)" if meniscus > 0.0 else ")")
+        extras = ([f"n = {flow_index:g}, k = {reference.viscosity_Pa_s:g} Pa·sⁿ, "
+                   f"τ_y = {reference.yield_stress_Pa:g} Pa"] if liquid else []) + (
+            [f"meniscus γ = {meniscus:g} N/m"] if meniscus > 0.0 else [])
+        title = "Reference two-sphere data (squeeze flow" + "".join(
+            f", {e}" for e in extras) + ")"
     out.mkdir(parents=True, exist_ok=True)
     write_two_sphere(data, out / "shyshko_reference.csv")
     (out / "recipe.json").write_text(json.dumps(meta, indent=2), encoding="utf-8")

@@ -11,7 +11,9 @@ drops join at once.
 
 With ``surface_tension_N_per_m`` > 0 the bridge's meniscus pulls too, on both branches until
 the rupture (``squeeze_flow.meniscus_force``); 0, the default, is the stand-in the project
-ships, which has none.
+ships, which has none. With ``flow_index`` ≠ 1 the liquid thins (or thickens) with the shear
+rate, a power law of consistency ``viscosity_Pa_s`` (then in Pa·sⁿ) plus the yield stress: a
+Herschel-Bulkley bridge (``squeeze_flow.power_law_force``); 1, the default, is Bingham.
 
 Every number of the recipe is a field of ``ReferenceRecipe``; ``make_reference`` is
 deterministic for a given recipe (its noise comes from ``numpy.random.default_rng(seed)``).
@@ -37,6 +39,7 @@ class ReferenceRecipe:
     contact_angle_rad: float = 0.0  # fully wetting
     roughness_m: float = 50.0e-6  # surface roughness gap: keeps the force finite at contact
     surface_tension_N_per_m: float = 0.0  # γ cos θ of the meniscus; 0: no meniscus
+    flow_index: float = 1.0  # n of a power-law liquid (viscosity_Pa_s is then k, Pa·sⁿ)
     samples_per_branch: int = 150  # per speed: tension branch, then compression branch
     noise_fraction: float = 0.01  # σ of the force noise, × the curve's largest |F|
     noise_floor_N: float = 1.0e-5  # load-cell resolution floor of σ
@@ -79,6 +82,7 @@ def clean_curve(recipe: ReferenceRecipe, speed_mm_per_min: float):
                 recipe.yield_stress_Pa,
                 recipe.roughness_m,
                 recipe.surface_tension_N_per_m,
+                recipe.flow_index,
             )
             for h, t in zip(gaps, times, strict=True)
         ]

@@ -18,6 +18,13 @@ p(s) = 6μ ḣ' ∫ₛᵃ σ / h(σ)³ dσ (ḣ' the approach speed) integrated 
 which is the closed form of Pitois, Moucheront & Chateau (2000), J. Colloid Interface Sci. 231,
 26-31, for a finite bridge; for V → ∞ it tends to the Reynolds force 6πμR*²v/h, R* = R/2.
 
+A shear-thinning (power-law) liquid, τ = k·γ̇ⁿ with flow index n ≠ 1 and consistency k in place
+of μ: the plane-Poiseuille flux of a power-law fluid in a gap h(s) under a pressure gradient
+G is q = 2n/(2n+1) (G/k)^(1/n) (h/2)^((2n+1)/n) per unit circumference; the squeeze drives
+q = s·v/2 through radius s, so G(s) = 2k((2n+1)/n)ⁿ vⁿ sⁿ / h(s)^(2n+1), and the force is
+F_v = π ∫₀ᵃ s² G(s) ds, integrated here by adaptive quadrature (for n = 1 it is the closed form
+above). With a yield stress too, the plastic part below is added: a Herschel-Bulkley bridge.
+
 Plastic part (yield stress τ_y, perfectly plastic lubrication limit): the pressure gradient is
 |dp/ds| = 2τ_y / h(s), and the same integration gives a rate-independent force
 
@@ -44,6 +51,8 @@ tested on data that its candidates did not make.
 
 import math
 
+from scipy.integrate import quad
+
 
 def wetted_gap(h: float, radius: float, volume: float) -> float:
     """H, the surface gap at the edge of the wetted disc (m)."""
@@ -59,6 +68,20 @@ def viscous_force(h: float, speed: float, radius: float, volume: float, viscosit
     """|F_v| (N) at gap h (m) and relative normal speed |ḣ| (m/s)."""
     big_h = wetted_gap(h, radius, volume)
     return 1.5 * math.pi * viscosity * radius**2 * speed / h * (1.0 - h / big_h) ** 2
+
+
+def power_law_force(h: float, speed: float, radius: float, volume: float, consistency: float,
+                    flow_index: float) -> float:
+    """|F_v| (N) of a power-law liquid (consistency k in Pa·sⁿ, index n) at gap h (m) and
+    approach speed |ḣ| (m/s): the pressure gradient of the squeeze integrated over the disc."""
+    if flow_index == 1.0:
+        return viscous_force(h, speed, radius, volume, consistency)
+    n = flow_index
+    scale = 2.0 * consistency * ((2.0 * n + 1.0) / n) ** n * speed**n
+    a = wetted_radius(h, radius, volume)
+    integral = quad(lambda s: s ** (n + 2.0) / (h + s * s / radius) ** (2.0 * n + 1.0), 0.0, a,
+                    epsabs=0.0, epsrel=1e-10, limit=200)[0]
+    return math.pi * scale * integral
 
 
 def plastic_force(h: float, radius: float, volume: float, yield_stress: float) -> float:
@@ -88,17 +111,18 @@ def bridge_force(
     yield_stress: float,
     roughness: float,
     surface_tension: float = 0.0,
+    flow_index: float = 1.0,
 ) -> float:
     """Force of the bridge on the spheres (N): positive pushes them apart, negative pulls.
 
     ``h_dot`` > 0 while separating (the bridge resists: tension), < 0 while approaching. The
-    meniscus (``surface_tension`` > 0) pulls in both.
+    meniscus (``surface_tension`` > 0) pulls in both. With ``flow_index`` n ≠ 1 the liquid is
+    a power law and ``viscosity`` its consistency k (Pa·sⁿ).
     """
     pull = meniscus_force(h, radius, volume, surface_tension) if surface_tension > 0.0 else 0.0
     if h_dot == 0.0:
         return -pull
     gap = h + roughness
-    magnitude = viscous_force(gap, abs(h_dot), radius, volume, viscosity) + plastic_force(
-        gap, radius, volume, yield_stress
-    )
+    viscous = power_law_force(gap, abs(h_dot), radius, volume, viscosity, flow_index)
+    magnitude = viscous + plastic_force(gap, radius, volume, yield_stress)
     return -math.copysign(magnitude, h_dot) - pull

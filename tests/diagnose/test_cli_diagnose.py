@@ -109,6 +109,8 @@ def test_bad_effects_files_exit_2_with_one_line(monkeypatch, capsys, tmp_path, t
     (["synth", "shyshko", "--effect", "capillary"], "expected NAME=VALUE"),
     (["synth", "shyshko", "--meniscus", "0.05", "--model", "pcdem"],
      "--meniscus is the squeeze-flow model's"),
+    (["synth", "shyshko", "--flow-index", "0.5", "--model", "pcdem"],
+     "--flow-index, --consistency and --yield-stress are the squeeze-flow model's"),
     (["synth", "shyshko", "--effect", "capillary.contact_angle_rad=2"],
      "contact_angle_rad: Input should be less than"),
     (["diagnose", "shyshko", "--fit-speed", "33"], "--fit-speed 33 not in the data"),

@@ -52,6 +52,34 @@ def test_plastic_force_is_the_integrated_yield_pressure(h):
     assert sf.plastic_force(h, R, V, TAU) == pytest.approx(numeric, rel=1e-8)
 
 
+@pytest.mark.parametrize("h, n", [(5e-5, 0.45), (5e-4, 0.7), (2e-3, 1.3)])
+def test_power_law_force_is_the_integrated_pressure_of_its_flux(h, n):
+    """The gradient from the power-law film's flux q = 2n/(2n+1)(G/k)^(1/n)(h/2)^((2n+1)/n)
+    equated to s·v/2, solved for G here by root finding (not the module's closed gradient)."""
+    from scipy.optimize import brentq
+
+    k, v = 20.0, 1e-3
+
+    def gradient(s):
+        def flux(g):
+            return 2 * n / (2 * n + 1) * (g / k) ** (1 / n) * (_gap(s, h) / 2) ** (
+                (2 * n + 1) / n) - s * v / 2
+        return brentq(flux, 0.0, 1e12, xtol=1e-300, rtol=1e-14) if s > 0 else 0.0
+
+    numeric = _pressure_force(h, gradient)
+    assert sf.power_law_force(h, v, R, V, k, n) == pytest.approx(numeric, rel=1e-7)
+
+
+def test_a_newtonian_power_law_is_the_closed_form_and_thinning_grows_as_v_to_the_n():
+    assert sf.power_law_force(3e-4, 1e-3, R, V, MU, 1.0) == sf.viscous_force(3e-4, 1e-3, R, V,
+                                                                              MU)
+    slow, fast = (sf.power_law_force(3e-4, v, R, V, 20.0, 0.45) for v in (1e-4, 1e-3))
+    assert fast / slow == pytest.approx(10**0.45, rel=1e-9)
+    bingham = ReferenceRecipe()
+    assert clean_curve(bingham, 50.0)[2] == pytest.approx(
+        clean_curve(ReferenceRecipe(flow_index=1.0), 50.0)[2], rel=0, abs=0)
+
+
 def test_forces_resist_the_motion_and_vanish_at_rest():
     assert sf.bridge_force(1e-4, +1e-3, R, V, MU, TAU, 0.0) < 0  # separating: tension
     assert sf.bridge_force(1e-4, -1e-3, R, V, MU, TAU, 0.0) > 0  # approaching: pushes apart
