@@ -21,6 +21,12 @@ from pcdem_cli.synth.two_sphere_model import ModelRecipe, make_model_data
 from tests.diagnose.test_shyshko_diagnosis import HIDDEN
 
 MENISCI = (0.03, 0.065)  # γ cos θ (N/m) of the meniscus hidden in the independent reference
+#: liquids of the independent reference other than its Bingham Carbopol: (label, recipe fields)
+LIQUIDS = (
+    ("power law n = 0.45", {"flow_index": 0.45, "viscosity_Pa_s": 40.0, "yield_stress_Pa": 0.0}),
+    ("power law n = 0.7", {"flow_index": 0.7, "viscosity_Pa_s": 18.0, "yield_stress_Pa": 0.0}),
+    ("Newtonian", {"yield_stress_Pa": 0.0}),
+)
 
 
 def main() -> None:
@@ -28,39 +34,44 @@ def main() -> None:
     parser.add_argument("--starts", type=int, default=12)
     parser.add_argument("--seed", type=int, default=3)
     parser.add_argument("--only", default="", help="only the cases whose label contains it")
+    parser.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
     args = parser.parse_args()
     reference = make_reference(ReferenceRecipe())
     cases = {f"{name} hidden": ("model", {name: fields}) for name, fields in HIDDEN.items()}
     cases["lubrication + capillary hidden"] = ("model", {e: HIDDEN[e] for e in ("lubrication",
                                                                                  "capillary")})
     cases["nothing hidden (null)"] = ("model", {})
-    cases["squeeze-flow reference"] = ("reference", 0.0)
+    cases["squeeze-flow reference"] = ("reference", {})
     for gamma in MENISCI:
-        cases[f"squeeze-flow reference + meniscus γ = {gamma} N/m"] = ("reference", gamma)
+        cases[f"squeeze-flow reference + meniscus γ = {gamma} N/m"] = (
+            "reference", {"surface_tension_N_per_m": gamma})
+    for label, fields in LIQUIDS:
+        cases[f"squeeze-flow {label}"] = ("reference", fields)
     print("| data | named, in order | held-out gap before → after | noise | fitted | "
           "lowest R² before → after | time (s) |")
     print("|---|---|---|---|---|---|---|")
     for label, case in cases.items():
         if args.only in label:
-            run_case(label, data_for(case, reference, args.seed), args.starts)
+            run_case(label, data_for(case, reference, args.seed), args.starts, args.workers)
 
 
 def data_for(case, reference, seed):
-    """pcdem's own law with the effects on, or the reference (with its meniscus γ > 0)."""
+    """pcdem's own law with the effects on, or the reference (with its recipe's fields)."""
     kind, value = case
     if kind == "model":
         return make_model_data(ModelRecipe(effects=value, seed=seed), reference)
-    return make_reference(ReferenceRecipe(surface_tension_N_per_m=value)) if value else reference
+    return make_reference(ReferenceRecipe(**value)) if value else reference
 
 
-def run_case(label, data, starts):
+def run_case(label, data, starts, workers=None, candidates=None):
     """One row of the matrix."""
     started = time.perf_counter()
-    d = diagnose_shyshko(data, starts=starts)
+    d = diagnose_shyshko(data, starts=starts, workers=workers, candidates=candidates)
     wall = time.perf_counter() - started
     fitted = "; ".join(", ".join(f"{k} = {v:.3g}" for k, v in fields.items())
                        for fields in d.final.effects.values())
-    names = " → ".join(s["effect"] for s in d.named_effects) or "none"
+    names = " → ".join(s["effect"] + (" (guard)" if "guard" in s else "")
+                       for s in d.named_effects) or "none"
     r2 = f"{min(d.r2['no effect'].values()):.3f} → {min(d.r2['final'].values()):.3f}"
     print(f"| {label} | {names} | {d.gap_before:.4f} → {d.gap_after:.4f} | {d.noise:.4f} "
           f"| {fitted} | {r2} | {wall:.0f} |", flush=True)

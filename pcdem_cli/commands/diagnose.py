@@ -38,10 +38,13 @@ def shyshko(
     sphere_diameter_mm: float = typer.Option(10.0, "--sphere-diameter-mm", min=0.001),
     effects: list[str] = typer.Option([], "--candidate", help="only this candidate effect, "
                                       "repeatable; default: every one that applies"),
+    workers: int | None = typer.Option(None, "--workers", min=1, help="processes for a "
+                                       "round's candidate fits (default: the cores)"),
 ) -> None:
     """Fit the Burger law, map where it misses, try every candidate effect on held-out
     speeds, name the one that explains most of the gap, add it and try the others on what is
-    left, until none passes (or name none)."""
+    left, until none passes (or name none); a second effect that only patches the first one's
+    shape gives way to the first one's richer form."""
     from ..calibrate.two_sphere_setup import TwoSphereSetup
     from ..data import shyshko_reference_csv
     from ..diagnose.candidates import TWO_SPHERE, two_sphere_candidates
@@ -64,11 +67,14 @@ def shyshko(
                            bridge_volume_m3=1e-9 * bridge_volume_uL)
     d = diagnose_shyshko(measured, fit_speeds or None, starts, seed, setup,
                          progress=lambda line: typer.echo(f"  {line}", err=True),
-                         candidates=effects or None)
+                         candidates=effects or None, workers=workers)
     written = write_diagnosis(d, out, label)
     for x in d.disagreements:
         typer.echo(f"  misses: {x['description']}")
     _echo_rounds(d.rounds, digits=4)
+    for step in d.named_effects:
+        if "guard" in step:
+            typer.echo(f"  guard: {step['guard']}")
     names = " + ".join(s["effect"] for s in d.named_effects) or "none"
     r2 = ", ".join(f"{s:g}: {d.r2['no effect'][s]:.3f} -> {d.r2['final'][s]:.3f}"
                    for s in d.data.speeds())

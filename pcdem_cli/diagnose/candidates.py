@@ -94,14 +94,38 @@ TWO_SPHERE = {
         FittedField("yield_displacement_m", -7.0, -3.5, start=-5.0))),
     # the two films as one paste: k over lubrication's μ range, n from strongly thinning to
     # mildly thickening (started at the Newtonian 1, where the film is lubrication's), τ_y
-    # over film_yield's range; the cut-off and δ as theirs
+    # over film_yield's range, started at 1 Pa (each of its starts costs as much as a whole
+    # other candidate's fit: a thinning film's force is a quadrature); the cut-off and δ as
+    # theirs
     "herschel_bulkley": Candidate("herschel_bulkley", (
         FittedField("consistency_Pa_s_n", -3.0, 3.0),
         FittedField("flow_index", 0.2, 1.5, log=False, start=1.0),
-        FittedField("yield_stress_Pa", -3.0, 4.0),
+        FittedField("yield_stress_Pa", -3.0, 4.0, start=0.0),
         FittedField("min_gap_m", -6.0, -3.3, start=math.log10(5e-5)),
         FittedField("yield_displacement_m", -7.0, -3.5, start=-5.0))),
 }
+
+
+#: the richer form of an effect at the contact level, and the effect's values as that form's
+#: fields (None: no exact embedding, the form's own starts only). The squeeze film is the
+#: Herschel-Bulkley film at n = 1 without yield, the plastic film the same without consistency
+#: (the bounds' ends stand for 0); the volume term of shear_thinning is a power law of the rate
+#: too, whose per-area form is the film's. The patch guard (``shyshko``) tries it before a
+#: second effect is named; once it is named these are not offered again.
+RICHER = {
+    "lubrication": ("herschel_bulkley", lambda f: {
+        "consistency_Pa_s_n": f["viscosity_Pa_s"], "flow_index": 1.0, "yield_stress_Pa": 1e-3,
+        "min_gap_m": f["min_gap_m"]}),
+    "film_yield": ("herschel_bulkley", lambda f: {
+        "consistency_Pa_s_n": 1e-3, "flow_index": 1.0, "yield_stress_Pa": f["yield_stress_Pa"],
+        "yield_displacement_m": f["yield_displacement_m"]}),
+    "shear_thinning": ("herschel_bulkley", None),
+}
+
+
+def contained(effect: str, named: list[str]) -> bool:
+    """Whether ``effect`` is a special case of a named effect (its richer form is named)."""
+    return effect in RICHER and RICHER[effect][0] in named
 
 
 def two_sphere_candidates(names: list[str] | None = None) -> list[Candidate]:

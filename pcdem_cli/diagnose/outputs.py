@@ -98,7 +98,8 @@ def _step_rows(d: Diagnosis) -> list[dict]:
              "gap_fit_before": r["gap_fit_before"], "gap_fit_after": r["gap_fit_after"],
              "gap_heldout_before": r["gap_heldout_before"],
              "gap_heldout_after": r["gap_heldout_after"], "delta_bic": r["delta_bic"],
-             "misses_after": " | ".join(r["misses_after"]) or "nowhere beyond the noise"}
+             "misses_after": " | ".join(r["misses_after"]) or "nowhere beyond the noise",
+             "guard": r.get("guard", "")}
             for k, r in enumerate(d.named_effects)]
 
 
@@ -220,10 +221,11 @@ def sequence_lines(d: Diagnosis) -> list[str]:
     for k, step in enumerate(d.named_effects, 1):
         values = ", ".join(f"{n} = {v:.3g}" for n, v in step["params"].items())
         left = "; ".join(step["misses_after"]) or "nowhere beyond the noise"
+        guard = f" Named by the patch guard: {step['guard']}." if "guard" in step else ""
         lines.append(f"{k}. **{step['effect']}** ({values}): held-out gap "
                      f"{step['gap_heldout_before']:.4f} → {step['gap_heldout_after']:.4f}, fit "
                      f"gap {step['gap_fit_before']:.4f} → {step['gap_fit_after']:.4f}, ΔBIC "
-                     f"{step['delta_bic']:.0f}. Still missed after it: {left}.")
+                     f"{step['delta_bic']:.0f}.{guard} Still missed after it: {left}.")
     last = d.rounds[-1] if d.rounds else []
     why = ("nothing was left to try" if not last else
            "no remaining candidate passes the held-out rule ("

@@ -7,10 +7,22 @@
    speeds, and score it on the held-out speeds (``select``). Name the winner, add it to the
    model, map the residual again, and try the remaining candidates on what is left; stop when
    none passes.
-3. Report the sequence: each named effect with its values and the gaps before and after it.
+3. The patch guard: before a second effect is named, each effect named so far that has a
+   richer form (``candidates.RICHER``: its shape parameters freed, e.g. the squeeze film as a
+   Herschel-Bulkley film) is refitted in that form in its place. If the richer form explains
+   the same held-out gap (within ``GUARD_SAME_GAP`` of the two effects'), the second effect
+   only patched the first one's shape: the richer form is named instead, and the report says
+   so. Effects a named richer form contains are not offered again.
+4. Report the sequence: each named effect with its values and the gaps before and after it.
+
+A round's candidate fits are independent: they run in worker processes (one per core; the
+longest first), each fit the same computation as in one process, so the result does not
+depend on the number of workers or the order they finish in.
 """
 
 import math
+import os
+from contextlib import nullcontext
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,10 +31,15 @@ from ..calibrate.burger_fit import r_squared
 from ..calibrate.two_sphere_setup import TwoSphereSetup
 from ..errors import UserError
 from ..io.two_sphere_csv import TwoSphereData
+from ..worker_pool import worker_pool
 from . import disagreement as dis
-from .candidates import two_sphere_candidates
+from .candidates import RICHER, TWO_SPHERE, contained, two_sphere_candidates
 from .select import bic, decide, gap, named_step
-from .two_sphere_fit import JointFit, fit_base, fit_with, refit_from
+from .two_sphere_fit import JointFit, fit_base, fit_with, refit_from, without
+
+#: the patch guard's "same gap": the richer form's held-out gap at most this share above the
+#: gap of the first effect with the second
+GUARD_SAME_GAP = 0.10
 
 
 @dataclass
@@ -103,7 +120,17 @@ POLISH_ROUNDS = 3
 POLISH_GAIN = 0.01
 
 
-def _round(split: _Split, current: JointFit, cands, noise: float):
+def _fit_all(cands, current: JointFit, curves, setup, pool) -> dict[str, JointFit]:
+    """Every candidate added to ``current``, in worker processes when ``pool`` is given."""
+    if pool is None:
+        return {c.effect: fit_with(c, current, curves, setup) for c in cands}
+    longest_first = sorted(cands, key=lambda c: -len(c.starts()))
+    futures = {c.effect: pool.submit(fit_with, c, current, curves, setup)
+               for c in longest_first}
+    return {c.effect: futures[c.effect].result() for c in cands}
+
+
+def _round(split: _Split, current: JointFit, cands, noise: float, pool=None):
     """Every candidate added to ``current``: (rows with decisions, fits, models, named, the
     current model as compared).
 
@@ -115,7 +142,7 @@ def _round(split: _Split, current: JointFit, cands, noise: float):
     """
     curves = [split.data.curves[s] for s in split.fit_s]
     for attempt in range(POLISH_ROUNDS):
-        fits = {c.effect: fit_with(c, current, curves, split.setup) for c in cands}
+        fits = _fit_all(cands, current, curves, split.setup, pool)
         models = {e: split.model(f) for e, f in fits.items()}
         rows, named = _judge(split, current, cands, fits, models, noise)
         if attempt == POLISH_ROUNDS - 1:
@@ -148,11 +175,59 @@ def _judge(split: _Split, current: JointFit, cands, fits, models, noise: float):
     return rows, named
 
 
+def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, pool):
+    """The richer form of an effect of ``current`` that explains the held-out gap of
+    ``patched`` (``current`` with ``second`` added) as well, or None: (its fit, the effect it
+    replaces, its held-out gap, the gap with ``second``)."""
+    curves = [split.data.curves[s] for s in split.fit_s]
+    trials = {}
+    for first in current.effects:
+        if first not in RICHER or RICHER[first][0] in current.effects:
+            continue
+        richer, embed = RICHER[first]
+        start = embed(current.effects[first]) if embed else None
+        args = (TWO_SPHERE[richer], without(current, first), curves, split.setup, start)
+        trials[first] = pool.submit(fit_with, *args) if pool else fit_with(*args)
+    with_second = split.gaps(split.model(patched))[1]
+    best = None
+    for first, trial in trials.items():
+        fit = trial.result() if pool else trial
+        held = split.gaps(split.model(fit))[1]
+        if held <= (1.0 + GUARD_SAME_GAP) * with_second and (best is None or held < best[2]):
+            best = (fit, first, held, with_second)
+    return best
+
+
+def _guarded_step(step: dict, first: str, richer_fit: JointFit, current: JointFit,
+                  second: str, held: float, with_second: float, split: _Split) -> dict:
+    """The named step of ``first`` rewritten as its richer form's, with the guard's note. Its
+    "after" figures are the model's with the richer form in place (``current`` with it in
+    place of ``first``); its ΔBIC is from the model before the step."""
+    richer = RICHER[first][0]
+    n = current.n_samples
+    change = (bic(richer_fit.cost, n, richer_fit.n_params)
+              - bic(current.cost, n, current.n_params))
+    return {**step, "effect": richer, "params": richer_fit.effects[richer],
+            "gap_fit_after": split.gaps(split.model(richer_fit))[0],
+            "gap_heldout_after": held, "delta_bic": step["delta_bic"] + change,
+            "guard": f"{second} only patched {first}'s shape: {richer} in its place explains "
+                     f"the held-out gap as well ({held:.4f} against {with_second:.4f} with "
+                     f"{first} and {second})"}
+
+
 def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
                      starts: int = 12, seed: int = 0,
                      setup: TwoSphereSetup = TwoSphereSetup(), progress=None,
-                     candidates: list[str] | None = None) -> Diagnosis:
-    """``candidates``: only these effects (default: every one that applies)."""
+                     candidates: list[str] | None = None,
+                     workers: int | None = None) -> Diagnosis:
+    """``candidates``: only these effects (default: every one that applies); ``workers``:
+    processes for a round's candidate fits (default: the cores; 1: this process only)."""
+    workers = min(workers or os.cpu_count() or 1, len(two_sphere_candidates(candidates)))
+    with worker_pool(workers) if workers > 1 else nullcontext() as pool:
+        return _diagnose(data, fit_speeds, starts, seed, setup, progress, candidates, pool)
+
+
+def _diagnose(data, fit_speeds, starts, seed, setup, progress, candidates, pool) -> Diagnosis:
     fit_s, held_s = choose_speeds(data, fit_speeds)
     split = _Split(data, fit_s, held_s, setup)
     noise = float(np.mean([dis.noise_sigma(c.force_N) / np.abs(c.force_N).max()
@@ -167,7 +242,7 @@ def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
         if progress:
             progress(f"round {len(rounds) + 1}: {len(left)} candidates on "
                      + (" + ".join(["law", *current.effects]) or "law"))
-        rows, fits, round_models, named, current = _round(split, current, left, noise)
+        rows, fits, round_models, named, current = _round(split, current, left, noise, pool)
         rounds.append(rows)
         if not steps:
             if current is not base:  # the law alone, refitted from a candidate's optimum
@@ -179,10 +254,24 @@ def diagnose_shyshko(data: TwoSphereData, fit_speeds: list[float] | None = None,
                 models[effect], r2[effect] = model, _r2(data, model)
         if named is None:
             break
-        current = fits[named]
-        misses = dis.describe(dis.disagreement_map(data.curves, round_models[named]))
-        steps.append(named_step(next(r for r in rows if r["effect"] == named), misses))
-        left = [c for c in left if c.effect != named]
+        guarded = _guard(split, current, fits[named], named, pool) if steps else None
+        if guarded:
+            richer_fit, first, held, with_second = guarded
+            k = next(i for i, st in enumerate(steps) if st["effect"] == first)
+            steps[k] = _guarded_step(steps[k], first, richer_fit, current, named, held,
+                                     with_second, split)
+            row = next(r for r in rows if r["effect"] == named)
+            row["decision"] = f"not named: {steps[k]['guard']}"
+            current = richer_fit
+            steps[k]["misses_after"] = [m["description"] for m in dis.describe(
+                dis.disagreement_map(data.curves, split.model(current)))]
+            left = [c for c in left if c.effect != steps[k]["effect"]]
+        else:
+            current = fits[named]
+            misses = dis.describe(dis.disagreement_map(data.curves, round_models[named]))
+            steps.append(named_step(next(r for r in rows if r["effect"] == named), misses))
+            left = [c for c in left if c.effect != named]
+        left = [c for c in left if not contained(c.effect, [st["effect"] for st in steps])]
     models["final"] = split.model(current)
     r2["final"] = _r2(data, models["final"])
     return Diagnosis(data, fit_s, held_s, noise, base, first_fits, rounds[0] if rounds else [],

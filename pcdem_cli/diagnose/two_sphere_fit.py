@@ -8,7 +8,9 @@ added), with the new effect's values at a few starting levels, so the comparison
 previous model is on equal footing.
 """
 
+import math
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import numpy as np
 from scipy.optimize import least_squares
@@ -80,18 +82,48 @@ def scaled_residuals(x, curves, setup, candidates):
         / float(np.abs(c.force_N).max()) for c in curves])  # fmt: skip
 
 
+#: model evaluations a fit may take, its finite-difference Jacobians included: the fits that
+#: converge take at most 465 (measured over a whole diagnosis); one that crawls along a flat
+#: valley (measured: 3,000 evaluations in 80 s, a dashpot's coordinate moving 0.05 on its log
+#: scale, the cost by 3 %) is cut here, at the best point it evaluated
+MAX_EVALUATIONS = 600
+
+
+class _OutOfBudget(Exception):
+    pass
+
+
 def _solve(x0, lower, upper, curves, setup, candidates):
-    """least_squares with the calibration's coarse finite-difference step (1e-3). A start it
-    does not move from at all (``xtol`` met after its first trial steps: measured on a
-    shear-thinning start next to the optimum, left at a cost 28 times the optimum's) is solved
-    again at scipy's own step, which reaches the optimum from there."""
-    args = (curves, setup, candidates)
-    r = least_squares(scaled_residuals, x0, bounds=(lower, upper), x_scale=upper - lower,
-                      diff_step=1e-3, args=args)
+    """least_squares with the calibration's coarse finite-difference step (1e-3), within
+    ``MAX_EVALUATIONS``. A start it does not move from at all (``xtol`` met after its first
+    trial steps: measured on a shear-thinning start next to the optimum, left at a cost 28
+    times the optimum's) is solved again at scipy's own step, which reaches the optimum from
+    there."""
+    r = _budgeted(x0, lower, upper, (curves, setup, candidates), 1e-3)
     if np.array_equal(r.x, x0):
-        r = least_squares(scaled_residuals, x0, bounds=(lower, upper), x_scale=upper - lower,
-                          args=args)
+        r = _budgeted(x0, lower, upper, (curves, setup, candidates), None)
     return r
+
+
+def _budgeted(x0, lower, upper, args, diff_step):
+    """least_squares' result, or at ``MAX_EVALUATIONS`` the best point evaluated (x, cost)."""
+    best = {"x": x0, "cost": math.inf, "n": 0}
+
+    def residuals(x):
+        if best["n"] == MAX_EVALUATIONS:
+            raise _OutOfBudget
+        best["n"] += 1
+        r = scaled_residuals(x, *args)
+        cost = 0.5 * float(r @ r)
+        if cost < best["cost"]:
+            best.update(x=np.array(x), cost=cost)
+        return r
+
+    try:
+        return least_squares(residuals, x0, bounds=(lower, upper), x_scale=upper - lower,
+                             diff_step=diff_step)
+    except _OutOfBudget:
+        return SimpleNamespace(x=best["x"], cost=best["cost"], nfev=best["n"])
 
 
 def fit_base(curves: list[TwoSphereCurve], setup: TwoSphereSetup, starts: int,
@@ -102,15 +134,49 @@ def fit_base(curves: list[TwoSphereCurve], setup: TwoSphereSetup, starts: int,
 
 
 def fit_with(candidate: Candidate, base: JointFit, curves: list[TwoSphereCurve],
-             setup: TwoSphereSetup) -> JointFit:
+             setup: TwoSphereSetup, extra_start: dict | None = None) -> JointFit:
     """``base`` (the law and the effects it has) with ``candidate`` added, refitted together
-    from ``base``'s optimum."""
+    from ``base``'s optimum; ``extra_start``: the candidate's Params fields to start from too
+    (clipped into its bounds)."""
     cands = (*base.candidates, candidate)
     lower = np.concatenate([bf.LOWER, *(c.lower for c in cands)])
     upper = np.concatenate([bf.UPPER, *(c.upper for c in cands)])
-    best = min((_solve(np.concatenate([base.x, start]), lower, upper, curves, setup, cands)
-                for start in candidate.starts()), key=lambda r: r.cost)
+    starts = candidate.starts()
+    if extra_start is not None:
+        starts = [np.clip(candidate.coordinates(extra_start), candidate.lower,
+                          candidate.upper), *starts]
+    pairs = [(base.x, start) for start in starts]
+    reset = _reset_secondary(base)
+    if reset is not None:
+        pairs.append((reset, starts[len(starts) // 2]))
+    best = min((_solve(np.concatenate([x0, start]), lower, upper, curves, setup, cands)
+                for x0, start in pairs), key=lambda r: r.cost)
     return JointFit(cands, best.x, float(best.cost), _samples(curves))
+
+
+def _reset_secondary(base: JointFit) -> np.ndarray | None:
+    """``base``'s optimum with its effects' secondary fields (a cut-off, a yield's travel, a
+    flow index) back at their starts, or None if they are there: fitted with one effect,
+    they can sit where they mimic the next one (a thinning index for a meniscus, measured),
+    and a new effect's fit from the optimum alone need not leave that valley. ``fit_with``
+    starts from it once, with the new effect at its middle start."""
+    reset, k = base.x.copy(), N_BURGER
+    for c in base.candidates:
+        for f in c.fitted:
+            if f.start is not None:
+                reset[k] = f.start
+            k += 1
+    return None if np.array_equal(reset, base.x) else reset
+
+
+def without(fit: JointFit, effect: str) -> JointFit:
+    """``fit``'s law and effects at its optimum, ``effect`` dropped (its cost unknown: nan)."""
+    keep, x = [], [fit.x[:N_BURGER]]
+    for c, t in zip(fit.candidates, _tails(fit.candidates, fit.x), strict=True):
+        if c.effect != effect:
+            keep.append(c)
+            x.append(t)
+    return JointFit(tuple(keep), np.concatenate(x), float("nan"), fit.n_samples)
 
 
 def _samples(curves) -> int:

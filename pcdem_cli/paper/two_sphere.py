@@ -65,7 +65,8 @@ def _steps(root: Path, data: str | None, starts: TwoSphereStarts) -> None:
         cal = calibrate_shyshko(measured, FIT_SPEED, setup, starts.calibration)
         write_calibration(cal, root / CALIBRATION, label)
     if not step_done(root, DIAGNOSIS):
-        d = diagnose_shyshko(measured, None, starts.diagnosis, 0, setup)
+        # one process: the task holds one slot of the paper's pool
+        d = diagnose_shyshko(measured, None, starts.diagnosis, 0, setup, workers=1)
         write_diagnosis(d, root / DIAGNOSIS, label)
     if not step_done(root, WITH_EFFECTS):
         diagnosis = json.loads((root / DIAGNOSIS / "diagnosis.json").read_text("utf-8"))

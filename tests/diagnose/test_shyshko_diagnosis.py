@@ -3,6 +3,7 @@ effect on, 1 % noise: exactly that one is named), two together (both named), non
 control: nothing named), and on the independent squeeze-flow reference (a Bingham bridge: the
 squeeze film and the yield stress should be named, and with its meniscus the meniscus too)."""
 
+import numpy as np
 import pytest
 
 from pcdem_cli.diagnose.candidates import TWO_SPHERE, two_sphere_candidates
@@ -21,6 +22,7 @@ HIDDEN = {
     "normal_dashpot": {"coefficient_N_s_per_m": 0.02},
     "lubrication": {"viscosity_Pa_s": 1.0, "min_gap_m": 1.0e-4},
     "film_yield": {"yield_stress_Pa": 0.3},
+    "herschel_bulkley": {"consistency_Pa_s_n": 2.0, "flow_index": 0.5},
 }
 
 
@@ -74,18 +76,72 @@ def test_null_control_names_nothing(reference, seed):
     assert all(r["decision"].startswith("rejected") for r in d.candidates)
 
 
-@pytest.mark.slow  # about 2 minutes: three rounds of the forward selection
-def test_independent_bingham_data_name_the_squeeze_film_and_the_yield_stress(reference):
-    # the command's 12 starts: on these data the film and its yield are within 1 % of each
-    # other's held-out gap in the first round, which 6 starts of the law do not separate
+@pytest.mark.slow  # about 3 minutes
+def test_independent_bingham_data_name_one_bingham_film(reference):
+    """The shipped reference (a Bingham bridge): one Herschel-Bulkley film, with n ≈ 1 and a
+    yield stress (its Bingham case), fits every speed with R² ≥ 0.97."""
     d = diagnose_shyshko(reference, starts=INDEPENDENT_STARTS)
     named = [s["effect"] for s in d.named_effects]
-    assert named[0] == "lubrication", d.rounds  # the squeeze film closes most of the gap
-    assert "film_yield" in named, d.rounds  # then the yield stress, in the film's form
+    assert named == ["herschel_bulkley"], d.rounds
+    film = d.final.effects["herschel_bulkley"]
+    assert film["flow_index"] == pytest.approx(1.0, abs=0.1)
+    assert film["yield_stress_Pa"] > 10.0  # the yield stress of the Carbopol (42 Pa)
     assert d.gap_after <= 0.25 * d.gap_before
     for speed in d.data.speeds():
-        assert d.r2["final"][speed] >= 0.95, speed
-    assert "capillary" not in named  # the shipped reference has no meniscus
+        assert d.r2["final"][speed] >= 0.97, speed
+
+
+#: liquids of the independent reference: a power law of consistency k (Pa·sⁿ), no yield
+POWER_LAWS = {0.45: 40.0, 0.7: 18.0}
+
+
+@pytest.mark.slow  # about 2.5 minutes each
+@pytest.mark.parametrize("n", sorted(POWER_LAWS))
+def test_a_thinning_film_in_independent_data_is_named_as_one_film_with_its_index(n):
+    data = make_reference(ReferenceRecipe(flow_index=n, viscosity_Pa_s=POWER_LAWS[n],
+                                          yield_stress_Pa=0.0))
+    d = diagnose_shyshko(data, starts=INDEPENDENT_STARTS)
+    assert [s["effect"] for s in d.named_effects] == ["herschel_bulkley"], d.rounds
+    assert d.final.effects["herschel_bulkley"]["flow_index"] == pytest.approx(n, abs=0.05)
+    assert d.gap_after < 2.0 * d.noise
+
+
+@pytest.mark.slow  # about 2.5 minutes
+def test_a_newtonian_film_in_independent_data_is_named_as_one_film_with_n_near_1():
+    d = diagnose_shyshko(make_reference(ReferenceRecipe(yield_stress_Pa=0.0)),
+                         starts=INDEPENDENT_STARTS)
+    (step,) = d.named_effects
+    assert step["effect"] in ("lubrication", "herschel_bulkley"), d.rounds
+    if step["effect"] == "herschel_bulkley":
+        assert step["params"]["flow_index"] == pytest.approx(1.0, abs=0.05)
+
+
+@pytest.mark.slow  # about 3 minutes
+def test_the_guard_stops_a_second_effect_that_patches_the_first_ones_shape():
+    """A thinning film, offered only the Newtonian film and the volume's power law: one of
+    them first, the other then patches its shape; the guard finds the Herschel-Bulkley film
+    explains the same gap alone, and names it instead."""
+    n = 0.45
+    data = make_reference(ReferenceRecipe(flow_index=n, viscosity_Pa_s=POWER_LAWS[n],
+                                          yield_stress_Pa=0.0))
+    d = diagnose_shyshko(data, starts=INDEPENDENT_STARTS,
+                         candidates=["lubrication", "shear_thinning"])
+    (step,) = d.named_effects
+    assert step["effect"] == "herschel_bulkley" and "only patched" in step["guard"], d.rounds
+    assert step["params"]["flow_index"] == pytest.approx(n, abs=0.05)
+    assert any(r["decision"].startswith("not named: ") for r in d.rounds[1]), d.rounds
+
+
+def test_the_candidates_fitted_in_parallel_give_the_same_result_bit_for_bit(reference):
+    data = make_model_data(ModelRecipe(effects={FAST: HIDDEN[FAST]}, seed=3), reference)
+    cands = [FAST, "normal_dashpot", "capillary"]
+    serial = diagnose_shyshko(data, starts=2, candidates=cands, workers=1)
+    parallel = diagnose_shyshko(data, starts=2, candidates=cands[::-1], workers=2)
+    assert [s["effect"] for s in parallel.named_effects] == [FAST]
+    assert np.array_equal(serial.final.x, parallel.final.x)
+    for a, b in zip(serial.rounds, parallel.rounds, strict=True):
+        assert [(r["effect"], r["gap_heldout_after"], r["params"]) for r in a] == [
+            (r["effect"], r["gap_heldout_after"], r["params"]) for r in b]
 
 
 @pytest.mark.slow  # about 5 minutes: four rounds of the forward selection
