@@ -111,7 +111,7 @@ TWO_SPHERE = {
 #: Herschel-Bulkley film at n = 1 without yield, the plastic film the same without consistency
 #: (the bounds' ends stand for 0); the volume term of shear_thinning is a power law of the rate
 #: too, whose per-area form is the film's. The patch guard (``shyshko``) tries it before a
-#: second effect is named; once it is named these are not offered again.
+#: second effect is named; once it is named these are not offered again, nor it beside them.
 RICHER = {
     "lubrication": ("herschel_bulkley", lambda f: {
         "consistency_Pa_s_n": f["viscosity_Pa_s"], "flow_index": 1.0, "yield_stress_Pa": 1e-3,
@@ -123,9 +123,17 @@ RICHER = {
 }
 
 
-def contained(effect: str, named: list[str]) -> bool:
-    """Whether ``effect`` is a special case of a named effect (its richer form is named)."""
-    return effect in RICHER and RICHER[effect][0] in named
+#: the effects that are some effect's richer form
+RICHER_FORMS = frozenset(form for form, _ in RICHER.values())
+
+
+def redundant(effect: str, named: list[str]) -> bool:
+    """Whether ``effect`` would repeat a named one: a special case of a named effect (its
+    richer form is named), or the richer form of one (the same film twice: the patch guard
+    tries it in the named one's place instead)."""
+    special_case = effect in RICHER and RICHER[effect][0] in named
+    richer_form = any(RICHER[n][0] == effect for n in named if n in RICHER)
+    return special_case or richer_form
 
 
 def two_sphere_candidates(names: list[str] | None = None) -> list[Candidate]:

@@ -25,6 +25,9 @@ MIN_BIC_DROP = 10.0  # "very strong" evidence on the usual scale
 MAX_HELDOUT_RATIO = 0.9
 MIN_GAP_OVER_NOISE = 1.5
 TIE = 0.02
+#: "explains the same gap": a held-out gap at most this share above another's (the patch
+#: guard of the contact-level diagnosis)
+SAME_GAP = 0.10
 
 
 def named_step(row: dict, misses_after: list[dict]) -> dict:

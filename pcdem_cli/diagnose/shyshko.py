@@ -6,13 +6,15 @@
    current model (the law and the effects named so far) with the candidate added, on the fit
    speeds, and score it on the held-out speeds (``select``). Name the winner, add it to the
    model, map the residual again, and try the remaining candidates on what is left; stop when
-   none passes.
+   none passes. The richer forms (the Herschel-Bulkley film) are tried only when no simple
+   candidate passes (``_groups``).
 3. The patch guard: before a second effect is named, each effect named so far that has a
    richer form (``candidates.RICHER``: its shape parameters freed, e.g. the squeeze film as a
    Herschel-Bulkley film) is refitted in that form in its place. If the richer form explains
    the same held-out gap (within ``GUARD_SAME_GAP`` of the two effects'), the second effect
    only patched the first one's shape: the richer form is named instead, and the report says
-   so. Effects a named richer form contains are not offered again.
+   so. Effects a named richer form contains are not offered again, nor the richer form of a
+   named effect beside it (the same film twice).
 4. Report the sequence: each named effect with its values and the gaps before and after it.
 
 A round's candidate fits are independent: they run in worker processes (one per core; the
@@ -33,13 +35,13 @@ from ..errors import UserError
 from ..io.two_sphere_csv import TwoSphereData
 from ..worker_pool import worker_pool
 from . import disagreement as dis
-from .candidates import RICHER, TWO_SPHERE, contained, two_sphere_candidates
-from .select import bic, decide, gap, named_step
+from .candidates import RICHER, RICHER_FORMS, TWO_SPHERE, redundant, two_sphere_candidates
+from .select import SAME_GAP, bic, decide, gap, named_step
 from .two_sphere_fit import JointFit, fit_base, fit_with, refit_from, without
 
 #: the patch guard's "same gap": the richer form's held-out gap at most this share above the
 #: gap of the first effect with the second
-GUARD_SAME_GAP = 0.10
+GUARD_SAME_GAP = SAME_GAP
 
 
 @dataclass
@@ -175,6 +177,18 @@ def _judge(split: _Split, current: JointFit, cands, fits, models, noise: float):
     return rows, named
 
 
+def _groups(left) -> list[list]:
+    """The candidates of a round, in the order they are tried: the simple forms, then (only
+    if none of them passes) the richer forms (``candidates.RICHER``). A richer form fitted
+    beside the simple ones takes up part of a second effect through its shape (measured: a
+    meniscus hidden beside a squeeze film, fitted 38 % low after the Herschel-Bulkley film
+    took a yield stress of 0.2 Pa); it enters the model through the patch guard when a simple
+    form needs patching, or here when no simple form explains anything."""
+    simple = [c for c in left if c.effect not in RICHER_FORMS]
+    richer = [c for c in left if c.effect in RICHER_FORMS]
+    return [g for g in (simple, richer) if g]
+
+
 def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, pool):
     """The richer form of an effect of ``current`` that explains the held-out gap of
     ``patched`` (``current`` with ``second`` added) as well, or None: (its fit, the effect it
@@ -239,19 +253,24 @@ def _diagnose(data, fit_speeds, starts, seed, setup, progress, candidates, pool)
     current, left, steps, rounds = base, two_sphere_candidates(candidates), [], []
     first_fits: dict[str, JointFit] = {}
     while left:
-        if progress:
-            progress(f"round {len(rounds) + 1}: {len(left)} candidates on "
-                     + (" + ".join(["law", *current.effects]) or "law"))
-        rows, fits, round_models, named, current = _round(split, current, left, noise, pool)
-        rounds.append(rows)
-        if not steps:
-            if current is not base:  # the law alone, refitted from a candidate's optimum
-                base, base_model = current, split.model(current)
-                rows_map = dis.disagreement_map(data.curves, base_model)
-                models[None], r2["no effect"] = base_model, _r2(data, base_model)
-            first_fits = fits
-            for effect, model in round_models.items():
-                models[effect], r2[effect] = model, _r2(data, model)
+        named = None
+        for group in _groups(left):
+            if progress:
+                progress(f"round {len(rounds) + 1}: {len(group)} candidates on "
+                         + (" + ".join(["law", *current.effects]) or "law"))
+            rows, fits, round_models, named, current = _round(split, current, group, noise,
+                                                              pool)
+            rounds.append(rows)
+            if not steps:
+                if current is not base:  # the law alone, refitted from a candidate's optimum
+                    base, base_model = current, split.model(current)
+                    rows_map = dis.disagreement_map(data.curves, base_model)
+                    models[None], r2["no effect"] = base_model, _r2(data, base_model)
+                first_fits.update(fits)
+                for effect, model in round_models.items():
+                    models[effect], r2[effect] = model, _r2(data, model)
+            if named is not None:
+                break
         if named is None:
             break
         guarded = _guard(split, current, fits[named], named, pool) if steps else None
@@ -271,7 +290,7 @@ def _diagnose(data, fit_speeds, starts, seed, setup, progress, candidates, pool)
             misses = dis.describe(dis.disagreement_map(data.curves, round_models[named]))
             steps.append(named_step(next(r for r in rows if r["effect"] == named), misses))
             left = [c for c in left if c.effect != named]
-        left = [c for c in left if not contained(c.effect, [st["effect"] for st in steps])]
+        left = [c for c in left if not redundant(c.effect, [st["effect"] for st in steps])]
     models["final"] = split.model(current)
     r2["final"] = _r2(data, models["final"])
     return Diagnosis(data, fit_s, held_s, noise, base, first_fits, rounds[0] if rounds else [],

@@ -1,7 +1,8 @@
 """The contact-level diagnosis on data in which an effect is hidden (pcdem's own law with the
 effect on, 1 % noise: exactly that one is named), two together (both named), none (null
-control: nothing named), and on the independent squeeze-flow reference (a Bingham bridge: the
-squeeze film and the yield stress should be named, and with its meniscus the meniscus too)."""
+control: nothing named), and on the independent squeeze-flow reference: a Bingham bridge (one
+Bingham film), its meniscus too (the meniscus beside the film), a power-law or a Newtonian
+liquid (one film, with its flow index); the patch guard on a mimic; the parallel fits."""
 
 import numpy as np
 import pytest
@@ -144,7 +145,7 @@ def test_the_candidates_fitted_in_parallel_give_the_same_result_bit_for_bit(refe
             (r["effect"], r["gap_heldout_after"], r["params"]) for r in b]
 
 
-@pytest.mark.slow  # about 5 minutes: four rounds of the forward selection
+@pytest.mark.slow  # about 1 minute: four rounds of the forward selection
 def test_a_meniscus_hidden_in_independent_data_is_named_beside_the_film():
     """The squeeze-flow reference with its own meniscus (Willett's form, written in the
     reference model, not pcdem's effect): the film, its yield and the meniscus are named, with
