@@ -75,8 +75,8 @@ def shyshko(
         extras = ([f"n = {flow_index:g}, k = {reference.viscosity_Pa_s:g} Pa·sⁿ, "
                    f"τ_y = {reference.yield_stress_Pa:g} Pa"] if liquid else []) + (
             [f"meniscus γ = {meniscus:g} N/m"] if meniscus > 0.0 else [])
-        title = "Reference two-sphere data (squeeze flow" + "".join(
-            f", {e}" for e in extras) + ")"
+        title = "Reference two-sphere data (squeeze flow)" + (
+            "\n" + ", ".join(extras) if extras else "")
     out.mkdir(parents=True, exist_ok=True)
     write_two_sphere(data, out / "shyshko_reference.csv")
     (out / "recipe.json").write_text(json.dumps(meta, indent=2), encoding="utf-8")
