@@ -11,7 +11,7 @@
 3. The patch guard: before a second effect is named, each effect named so far that has a
    richer form (``candidates.RICHER``: its shape parameters freed, e.g. the squeeze film as a
    Herschel-Bulkley film) is refitted in that form in its place. If the richer form explains
-   the same held-out gap (within ``GUARD_SAME_GAP`` of the two effects'), the second effect
+   the same held-out gap (within ``select.SAME_GAP`` of the two effects'), the second effect
    only patched the first one's shape: the richer form is named instead, and the report says
    so. Effects a named richer form contains are not offered again, nor the richer form of a
    named effect beside it (the same film twice).
@@ -38,10 +38,6 @@ from . import disagreement as dis
 from .candidates import RICHER, RICHER_FORMS, TWO_SPHERE, redundant, two_sphere_candidates
 from .select import SAME_GAP, bic, decide, gap, named_step
 from .two_sphere_fit import JointFit, fit_base, fit_with, refit_from, without
-
-#: the patch guard's "same gap": the richer form's held-out gap at most this share above the
-#: gap of the first effect with the second
-GUARD_SAME_GAP = SAME_GAP
 
 
 @dataclass
@@ -191,8 +187,8 @@ def _groups(left) -> list[list]:
 
 def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, pool):
     """The richer form of an effect of ``current`` that explains the held-out gap of
-    ``patched`` (``current`` with ``second`` added) as well, or None: (its fit, the effect it
-    replaces, its held-out gap, the gap with ``second``)."""
+    ``patched`` (``current`` with ``second`` added) as well, or None: (its fit, its model, the
+    effect it replaces, its held-out gap, the gap with ``second``)."""
     curves = [split.data.curves[s] for s in split.fit_s]
     trials = {}
     for first in current.effects:
@@ -206,13 +202,14 @@ def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, poo
     best = None
     for first, trial in trials.items():
         fit = trial.result() if pool else trial
-        held = split.gaps(split.model(fit))[1]
-        if held <= (1.0 + GUARD_SAME_GAP) * with_second and (best is None or held < best[2]):
-            best = (fit, first, held, with_second)
+        model = split.model(fit)
+        held = split.gaps(model)[1]
+        if held <= (1.0 + SAME_GAP) * with_second and (best is None or held < best[3]):
+            best = (fit, model, first, held, with_second)
     return best
 
 
-def _guarded_step(step: dict, first: str, richer_fit: JointFit, current: JointFit,
+def _guarded_step(step: dict, first: str, richer_fit: JointFit, model, current: JointFit,
                   second: str, held: float, with_second: float, split: _Split) -> dict:
     """The named step of ``first`` rewritten as its richer form's, with the guard's note. Its
     "after" figures are the model's with the richer form in place (``current`` with it in
@@ -222,7 +219,7 @@ def _guarded_step(step: dict, first: str, richer_fit: JointFit, current: JointFi
     change = (bic(richer_fit.cost, n, richer_fit.n_params)
               - bic(current.cost, n, current.n_params))
     return {**step, "effect": richer, "params": richer_fit.effects[richer],
-            "gap_fit_after": split.gaps(split.model(richer_fit))[0],
+            "gap_fit_after": split.gaps(model)[0],
             "gap_heldout_after": held, "delta_bic": step["delta_bic"] + change,
             "guard": f"{second} only patched {first}'s shape: {richer} in its place explains "
                      f"the held-out gap as well ({held:.4f} against {with_second:.4f} with "
@@ -275,15 +272,15 @@ def _diagnose(data, fit_speeds, starts, seed, setup, progress, candidates, pool)
             break
         guarded = _guard(split, current, fits[named], named, pool) if steps else None
         if guarded:
-            richer_fit, first, held, with_second = guarded
+            richer_fit, model, first, held, with_second = guarded
             k = next(i for i, st in enumerate(steps) if st["effect"] == first)
-            steps[k] = _guarded_step(steps[k], first, richer_fit, current, named, held,
+            steps[k] = _guarded_step(steps[k], first, richer_fit, model, current, named, held,
                                      with_second, split)
             row = next(r for r in rows if r["effect"] == named)
             row["decision"] = f"not named: {steps[k]['guard']}"
             current = richer_fit
             steps[k]["misses_after"] = [m["description"] for m in dis.describe(
-                dis.disagreement_map(data.curves, split.model(current)))]
+                dis.disagreement_map(data.curves, model))]
             left = [c for c in left if c.effect != steps[k]["effect"]]
         else:
             current = fits[named]

@@ -75,9 +75,16 @@ def test_a_newtonian_power_law_is_the_closed_form_and_thinning_grows_as_v_to_the
                                                                               MU)
     slow, fast = (sf.power_law_force(3e-4, v, R, V, 20.0, 0.45) for v in (1e-4, 1e-3))
     assert fast / slow == pytest.approx(10**0.45, rel=1e-9)
+    # the shipped Bingham reference still takes the closed forms, bit for bit
     bingham = ReferenceRecipe()
-    assert clean_curve(bingham, 50.0)[2] == pytest.approx(
-        clean_curve(ReferenceRecipe(flow_index=1.0), 50.0)[2], rel=0, abs=0)
+    time, gap, force = clean_curve(bingham, 50.0)
+    v = 50.0 * 1e-3 / 60.0
+    h_r = bingham.roughness_m
+    closed = [-math.copysign(sf.viscous_force(h + h_r, v, R, V, MU)
+                             + sf.plastic_force(h + h_r, R, V, TAU), dh)
+              for h, dh in zip(gap, np.where(time < time[gap.argmax()] + 1e-12, 1.0, -1.0),
+                               strict=True)]
+    assert np.array_equal(force, np.array(closed))
 
 
 def test_forces_resist_the_motion_and_vanish_at_rest():
