@@ -3,7 +3,8 @@ independent reference: which effects it names (in order), the held-out gap befor
 the fitted values, R² per speed, and the time it takes.
 
 Usage (from the repository root): PYTHONPATH=. python benchmarks/diagnose_hidden.py [--starts 12]
-       [--seed 3] [--only TEXT]  (only the cases whose label contains TEXT)
+       [--seed 3] [--only TEXT] [--layers volume|rupture]  (--only: the cases whose label
+       contains TEXT; --layers: the two-sphere mapping, calibrate/two_sphere_setup.py)
 
 The hidden-effect data are pcdem's own Burger law (Table 2, K = 1) with one effect on, through
 the reference's separation histories, with 1 % noise (``pcdem synth shyshko --effect``); the
@@ -15,6 +16,7 @@ squeeze-flow model's own, not pcdem's ``capillary`` effect.
 import argparse
 import time
 
+from pcdem_cli.calibrate.two_sphere_setup import LAYERS, TwoSphereSetup
 from pcdem_cli.diagnose.shyshko import diagnose_shyshko
 from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
 from pcdem_cli.synth.two_sphere_model import ModelRecipe, make_model_data
@@ -35,7 +37,10 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=3)
     parser.add_argument("--only", default="", help="only the cases whose label contains it")
     parser.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
+    parser.add_argument("--layers", choices=LAYERS, default=LAYERS[0],
+                        help="where the two-sphere mapping's layers end")
     args = parser.parse_args()
+    setup = TwoSphereSetup(layers=args.layers)
     reference = make_reference(ReferenceRecipe())
     cases = {f"{name} hidden": ("model", {name: fields}) for name, fields in HIDDEN.items()}
     cases["lubrication + capillary hidden"] = ("model", {e: HIDDEN[e] for e in ("lubrication",
@@ -52,7 +57,8 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|")
     for label, case in cases.items():
         if args.only in label:
-            run_case(label, data_for(case, reference, args.seed), args.starts, args.workers)
+            run_case(label, data_for(case, reference, args.seed), args.starts, args.workers,
+                     setup=setup)
 
 
 def data_for(case, reference, seed):
@@ -63,12 +69,14 @@ def data_for(case, reference, seed):
     return make_reference(ReferenceRecipe(**value)) if value else reference
 
 
-def run_case(label, data, starts, workers=None, candidates=None):
+def run_case(label, data, starts, workers=None, candidates=None, setup=TwoSphereSetup()):
     """One row of the matrix."""
     started = time.perf_counter()
-    d = diagnose_shyshko(data, starts=starts, workers=workers, candidates=candidates)
+    d = diagnose_shyshko(data, starts=starts, workers=workers, candidates=candidates,
+                         setup=setup)
     wall = time.perf_counter() - started
-    fitted = "; ".join(", ".join(f"{k} = {v:.3g}" for k, v in fields.items())
+    fitted = "; ".join(", ".join(f"{k} = {v:.3g}" for k, v in fields.items()
+                                 if k not in setup.held_fields)
                        for fields in d.final.effects.values())
     names = " → ".join(s["effect"] + (" (guard)" if "guard" in s else "")
                        for s in d.named_effects) or "none"

@@ -89,8 +89,12 @@ class WorkerPool:
 
 
 def stop_workers(executor: ProcessPoolExecutor) -> None:
-    """Cancel what waits, terminate the workers (they close their files) and wait for them."""
+    """Cancel what waits, terminate the workers (they close their files) and wait for them,
+    then for the pool's manager thread. Left running, that thread closed its wake-up pipe
+    while the interpreter's exit hook wrote to it ("Bad file descriptor", a traceback after
+    the one-line message); ``shutdown(wait=False)`` forgets the thread, so it is kept here."""
     processes = list(getattr(executor, "_processes", {}).values())  # CPython keeps them here
+    manager = getattr(executor, "_executor_manager_thread", None)
     executor.shutdown(wait=False, cancel_futures=True)
     for process in processes:
         if process.is_alive():
@@ -100,6 +104,8 @@ def stop_workers(executor: ProcessPoolExecutor) -> None:
         if process.is_alive():
             process.kill()
             process.join()
+    if manager is not None:
+        manager.join(TERMINATE_GRACE_S)
 
 
 @contextmanager

@@ -22,6 +22,10 @@ def shyshko(
     out: Path = typer.Option(Path("results/calibration"), "--out", help="output folder"),
     bridge_volume_uL: float = typer.Option(27.0, "--bridge-volume-uL", min=0.001),
     sphere_diameter_mm: float = typer.Option(10.0, "--sphere-diameter-mm", min=0.001),
+    layers: str = typer.Option("volume", "--layers", help="where the spheres' paste layers "
+                               "end: 'volume' (where the paste at core contact holds the "
+                               "bridge) or 'rupture' (where the bridge ruptures; the films are "
+                               "the bridge); docs/calibration.md"),
     starts: int = typer.Option(16, "--starts", min=1, help="multi-start count"),
     seed: int = typer.Option(0, "--seed", help="seed of the start points"),
     effects: Path | None = typer.Option(
@@ -32,7 +36,7 @@ def shyshko(
     --effects, also the law and the named effects fitted together."""
     from ..calibrate.outputs import write_calibration
     from ..calibrate.shyshko import calibrate_shyshko
-    from ..calibrate.two_sphere_setup import TwoSphereSetup
+    from ..calibrate.two_sphere_setup import TwoSphereSetup, two_sphere_layers
     from ..data import shyshko_reference_csv
     from ..io.two_sphere_csv import read_two_sphere
 
@@ -45,7 +49,8 @@ def shyshko(
     label = "reference" if data is None else str(data)
     measured = read_two_sphere(shyshko_reference_csv() if data is None else data)
     setup = TwoSphereSetup(
-        core_radius_m=0.5e-3 * sphere_diameter_mm, bridge_volume_m3=1e-9 * bridge_volume_uL
+        core_radius_m=0.5e-3 * sphere_diameter_mm, bridge_volume_m3=1e-9 * bridge_volume_uL,
+        layers=two_sphere_layers(layers)
     )
     typer.echo(f"fitting {len(measured.curves)} speeds' data at {fit_speed:g} mm/min "
                f"({starts} starts)...")  # fmt: skip

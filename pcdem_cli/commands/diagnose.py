@@ -37,6 +37,10 @@ def shyshko(
     seed: int = typer.Option(0, "--seed", help="seed of the start points"),
     bridge_volume_uL: float = typer.Option(27.0, "--bridge-volume-uL", min=0.001),
     sphere_diameter_mm: float = typer.Option(10.0, "--sphere-diameter-mm", min=0.001),
+    layers: str = typer.Option("volume", "--layers", help="where the spheres' paste layers "
+                               "end: 'volume' (where the paste at core contact holds the "
+                               "bridge) or 'rupture' (where the bridge ruptures; the films are "
+                               "the bridge); docs/calibration.md"),
     effects: list[str] = typer.Option([], "--candidate", help="only this candidate effect, "
                                       "repeatable; default: every one that applies"),
     workers: int | None = typer.Option(None, "--workers", min=1, help="processes for a "
@@ -46,7 +50,7 @@ def shyshko(
     speeds, name the one that explains most of the gap, add it and try the others on what is
     left, until none passes (or name none); a second effect that only patches the first one's
     shape gives way to the first one's richer form."""
-    from ..calibrate.two_sphere_setup import TwoSphereSetup
+    from ..calibrate.two_sphere_setup import TwoSphereSetup, two_sphere_layers
     from ..data import shyshko_reference_csv
     from ..diagnose.candidates import TWO_SPHERE, two_sphere_candidates
     from ..diagnose.outputs import write_diagnosis
@@ -65,7 +69,8 @@ def shyshko(
     typer.echo(f"fitting on {', '.join(f'{s:g}' for s in fit)} mm/min, judging on "
                f"{', '.join(f'{s:g}' for s in held)} ({starts} starts)...", err=True)
     setup = TwoSphereSetup(core_radius_m=0.5e-3 * sphere_diameter_mm,
-                           bridge_volume_m3=1e-9 * bridge_volume_uL)
+                           bridge_volume_m3=1e-9 * bridge_volume_uL,
+                           layers=two_sphere_layers(layers))
     d = diagnose_shyshko(measured, fit_speeds or None, starts, seed, setup,
                          progress=lambda line: typer.echo(f"  {line}", err=True),
                          candidates=effects or None, workers=workers)

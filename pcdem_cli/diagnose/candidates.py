@@ -7,7 +7,7 @@ turns those declarations into candidates, and says which effect has a richer for
 """
 
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -105,6 +105,20 @@ RICHER = {
 #: the effects that are some effect's richer form
 RICHER_FORMS = frozenset(form for form, _ in RICHER.values())
 
+#: pairs of special cases that together are their richer form at its default shape, and the
+#: pair's values ({effect: fields}) as that form's fields: a yield film and a squeeze film
+#: named together are the Bingham film, the Herschel-Bulkley film at n = 1. The patch guard
+#: (``shyshko``) starts the form from the pair's values and keeps the pair unless the form,
+#: its shape free, also passes the naming rule against it (measured: put in its place at
+#: once, the film took n = 1.12 and with it part of a 0.03 N/m meniscus, then not named).
+PARTS = {
+    frozenset(("film_yield", "lubrication")): lambda v: {
+        "consistency_Pa_s_n": v["lubrication"]["viscosity_Pa_s"], "flow_index": 1.0,
+        "yield_stress_Pa": v["film_yield"]["yield_stress_Pa"],
+        "min_gap_m": v["lubrication"]["min_gap_m"],
+        "yield_displacement_m": v["film_yield"]["yield_displacement_m"]},
+}
+
 
 def redundant(effect: str, named: list[str]) -> bool:
     """Whether ``effect`` would repeat a named one: a special case of a named effect (its
@@ -115,10 +129,18 @@ def redundant(effect: str, named: list[str]) -> bool:
     return special_case or richer_form
 
 
-def two_sphere_candidates(names: list[str] | None = None) -> list[Candidate]:
-    """Every registered effect that applies to the two-sphere test, or those of ``names``."""
-    known = [TWO_SPHERE[name] for name in TWO_SPHERE]
+def two_sphere_candidates(names: list[str] | None = None, setup=None) -> list[Candidate]:
+    """Every registered effect that applies to the two-sphere test, or those of ``names``,
+    each holding what ``setup`` (a ``TwoSphereSetup``) fixes of it (``holding``)."""
+    known = [holding(TWO_SPHERE[name], setup) for name in TWO_SPHERE]
     return known if names is None else [c for c in known if c.effect in names]
+
+
+def holding(candidate: Candidate, setup=None) -> Candidate:
+    """``candidate`` with the fields ``setup`` fixes of its effect held at those values (the
+    two-sphere test's bridge volume: ``TwoSphereSetup.held_for``); none without a setup."""
+    own = {} if setup is None else setup.held_for(candidate.effect)
+    return replace(candidate, fixed={**candidate.fixed, **own}) if own else candidate
 
 
 def specimen_candidates(names: list[str] | None = None) -> list[Candidate]:

@@ -10,14 +10,14 @@ import dataclasses
 
 from ..calibrate.burger_fit import r_squared
 from ..calibrate.shyshko import Calibration, EffectsFit
-from .candidates import TWO_SPHERE
+from .candidates import TWO_SPHERE, holding
 from .two_sphere_fit import fit_effects
 
 
 def calibrate_with_effects(cal: Calibration, effects: dict[str, dict], burger: dict | None,
                            source: str) -> Calibration:
     """``cal`` with ``with_effects``: the law and ``effects`` fitted on ``cal.fit_speed``."""
-    cands = tuple(TWO_SPHERE[name] for name in effects)
+    cands = tuple(holding(TWO_SPHERE[name], cal.setup) for name in effects)
     starts = [cal.fit.params] + ([{**cal.fit.params, **burger}] if burger else [])
     fit = fit_effects(cands, effects, starts, [cal.data.curves[cal.fit_speed]], cal.setup)
     model = {s: fit.force(cal.data.curves[s], cal.setup) for s in cal.data.speeds()}

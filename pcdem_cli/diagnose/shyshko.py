@@ -35,8 +35,16 @@ from ..errors import UserError
 from ..io.two_sphere_csv import TwoSphereData
 from ..worker_pool import worker_pool
 from . import disagreement as dis
-from .candidates import RICHER, RICHER_FORMS, TWO_SPHERE, redundant, two_sphere_candidates
-from .select import SAME_GAP, bic, decide, gap, named_step
+from .candidates import (
+    PARTS,
+    RICHER,
+    RICHER_FORMS,
+    TWO_SPHERE,
+    holding,
+    redundant,
+    two_sphere_candidates,
+)
+from .select import MAX_HELDOUT_RATIO, SAME_GAP, bic, decide, gap, named_step
 from .two_sphere_fit import JointFit, fit_base, fit_with, refit_from, without
 
 
@@ -188,7 +196,11 @@ def _groups(left) -> list[list]:
 def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, pool):
     """The richer form of an effect of ``current`` that explains the held-out gap of
     ``patched`` (``current`` with ``second`` added) as well, or None: (its fit, its model, the
-    effect it replaces, its held-out gap, the gap with ``second``)."""
+    effect it replaces, its held-out gap, the gap with ``second``). A first effect that is,
+    with ``second``, the richer form at its default shape (``candidates.PARTS``) gives way
+    only if the form, its shape free, shrinks the held-out gap as the naming rule asks of an
+    effect (``select.MAX_HELDOUT_RATIO``): the pair is that form already, whose fit starts
+    from the pair's values."""
     curves = [split.data.curves[s] for s in split.fit_s]
     trials = {}
     for first in current.effects:
@@ -196,7 +208,11 @@ def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, poo
             continue
         richer, embed = RICHER[first]
         start = embed(current.effects[first]) if embed else None
-        args = (TWO_SPHERE[richer], without(current, first), curves, split.setup, start)
+        joint = PARTS.get(frozenset((first, second)))
+        if joint is not None:
+            start = joint({first: current.effects[first], second: patched.effects[second]})
+        args = (holding(TWO_SPHERE[richer], split.setup), without(current, first), curves,
+                split.setup, start)
         trials[first] = pool.submit(fit_with, *args) if pool else fit_with(*args)
     with_second = split.gaps(split.model(patched))[1]
     best = None
@@ -204,7 +220,8 @@ def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, poo
         fit = trial.result() if pool else trial
         model = split.model(fit)
         held = split.gaps(model)[1]
-        if held <= (1.0 + SAME_GAP) * with_second and (best is None or held < best[3]):
+        bound = (MAX_HELDOUT_RATIO if frozenset((first, second)) in PARTS else 1.0 + SAME_GAP)
+        if held <= bound * with_second and (best is None or held < best[3]):
             best = (fit, model, first, held, with_second)
     return best
 
@@ -247,7 +264,8 @@ def _diagnose(data, fit_speeds, starts, seed, setup, progress, candidates, pool)
     base_model = split.model(base)
     rows_map = dis.disagreement_map(data.curves, base_model)
     models, r2 = {None: base_model}, {"no effect": _r2(data, base_model)}
-    current, left, steps, rounds = base, two_sphere_candidates(candidates), [], []
+    left = two_sphere_candidates(candidates, setup)
+    current, steps, rounds = base, [], []
     first_fits: dict[str, JointFit] = {}
     while left:
         named = None

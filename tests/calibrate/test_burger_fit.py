@@ -22,25 +22,34 @@ SETUP = TwoSphereSetup()
 TEMPLATE = burger.pack(ContactConfig(scaling_K=1.0))
 
 
-def _synthetic(params, speed=200.0, noise=0.01, seed=3):
+def _synthetic(params, speed=200.0, noise=0.01, seed=3, setup=SETUP):
     """A curve made by the Burger law on the reference protocol, plus Gaussian noise."""
     ref = read_two_sphere(shyshko_reference_csv()).curves[speed]
-    clean = model_force(params, ref, SETUP, TEMPLATE)
+    clean = model_force(params, ref, setup, TEMPLATE)
     rng = np.random.default_rng(seed)
     noisy = clean + rng.normal(0.0, noise * np.abs(clean).max(), clean.size)
     return TwoSphereCurve(speed, ref.time_s, ref.separation_m, noisy)
 
 
-def test_table2_parameters_are_recovered_within_their_uncertainty():
-    curve = _synthetic(TABLE2)
+@pytest.mark.parametrize("layers, unseen", [
+    # the record reaches s = 3 mm, past the layers' edge (u = 0 at 2.35 mm): the law's
+    # rupture at u_β < 0 (Table 2's β > 0.8) is in it
+    ("volume", ("psi", "alpha")),
+    # the layers part where the record ends (u = 0 at 3 mm): u_β < 0 lies beyond it, so β
+    # leaves no trace either
+    ("rupture", ("psi", "alpha", "beta")),
+])
+def test_table2_parameters_are_recovered_within_their_uncertainty(layers, unseen):
+    setup = TwoSphereSetup(layers=layers)
+    curve = _synthetic(TABLE2, setup=setup)
     start = {**TABLE2, **{n: 3.0 * TABLE2[n] for n in NAMES[3:]}}  # start far from the truth
-    fit = fit_curve(curve, SETUP, TEMPLATE, start, starts=12, seed=1)
-    assert fit.r2 >= r_squared(model_force(TABLE2, curve, SETUP, TEMPLATE), curve.force_N) - 1e-4
+    fit = fit_curve(curve, setup, TEMPLATE, start, starts=12, seed=1)
+    assert fit.r2 >= r_squared(model_force(TABLE2, curve, setup, TEMPLATE), curve.force_N) - 1e-4
     determined = [n for n in NAMES if math.isfinite(fit.std_error[n])]
     # with Table 2 the tension peaks below ψ·F_c,max, so ψ leaves no trace in the data; and
     # the unloading recovers at least the Maxwell spring's elastic part, so an α below that
     # share (Table 2: 0) changes nothing either: the fit must say so rather than report them
-    assert determined == [n for n in NAMES if n not in ("psi", "alpha")]
+    assert determined == [n for n in NAMES if n not in unseen]
     for name in determined:
         assert abs(fit.params[name] - TABLE2[name]) <= 3.0 * fit.std_error[name] + 1e-3, name
 

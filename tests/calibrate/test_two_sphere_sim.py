@@ -11,12 +11,20 @@ from pcdem_cli.io.two_sphere_csv import read_two_sphere
 from pcdem_cli.laws import burger
 from pcdem_cli.laws.driver import Pair, run_overlap_history
 from pcdem_cli.laws.geometry import paste_overlap_volume
+from pcdem_cli.synth.squeeze_flow import rupture_gap
 
 
 def test_paste_layer_holds_the_bridge_at_core_contact():
-    setup = TwoSphereSetup(core_radius_m=5e-3, bridge_volume_m3=27e-9)
+    setup = TwoSphereSetup(core_radius_m=5e-3, bridge_volume_m3=27e-9)  # layers="volume"
     t = setup.paste_thickness_m
     assert paste_overlap_volume(2 * t, 5e-3, t, 5e-3, t, False) == pytest.approx(27e-9, rel=1e-10)
+    assert setup.held_fields == {}
+
+
+def test_the_layers_may_part_where_the_bridge_ruptures_and_the_films_are_the_bridge():
+    setup = TwoSphereSetup(core_radius_m=5e-3, bridge_volume_m3=27e-9, layers="rupture")
+    assert 2 * setup.paste_thickness_m == pytest.approx(rupture_gap(27e-9), rel=1e-14)
+    assert setup.held_fields == {"bridge_volume_m3": 27e-9}
 
 
 def test_history_reaches_core_contact_when_the_separation_starts():

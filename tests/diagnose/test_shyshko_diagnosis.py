@@ -1,8 +1,9 @@
 """The contact-level diagnosis on data in which an effect is hidden (pcdem's own law with the
 effect on, 1 % noise: exactly that one is named), two together (both named), none (null
-control: nothing named), and on the independent squeeze-flow reference: a Bingham bridge (one
-Bingham film), its meniscus too (the meniscus beside the film), a power-law or a Newtonian
-liquid (one film, with its flow index); the patch guard on a mimic; the parallel fits."""
+control: nothing named), and on the independent squeeze-flow reference: a Bingham bridge (the
+Bingham film, its values recovered), its meniscus too (the meniscus beside the film), a
+power-law or a Newtonian liquid (one film, with its flow index); the patch guard on a mimic;
+the parallel fits."""
 
 import numpy as np
 import pytest
@@ -77,19 +78,31 @@ def test_null_control_names_nothing(reference, seed):
     assert all(r["decision"].startswith("rejected") for r in d.candidates)
 
 
+def _bingham_film(d) -> tuple[float, float]:
+    """(τ_y, μ) of the Bingham film a diagnosis named: its two parts (``film_yield`` and
+    ``lubrication``, the Herschel-Bulkley film at n = 1) or that film with n near 1."""
+    named = [s["effect"] for s in d.named_effects]
+    if "herschel_bulkley" in named:
+        film = d.final.effects["herschel_bulkley"]
+        assert film["flow_index"] == pytest.approx(1.0, abs=0.1)
+        return film["yield_stress_Pa"], film["consistency_Pa_s_n"]
+    assert {"film_yield", "lubrication"} <= set(named), d.rounds
+    return (d.final.effects["film_yield"]["yield_stress_Pa"],
+            d.final.effects["lubrication"]["viscosity_Pa_s"])
+
+
 @pytest.mark.slow  # about 3 minutes
 def test_independent_bingham_data_name_one_bingham_film(reference):
-    """The shipped reference (a Bingham bridge): one Herschel-Bulkley film, with n ≈ 1 and a
-    yield stress (its Bingham case), fits every speed with R² ≥ 0.97."""
+    """The shipped reference (a Bingham bridge of 42 Pa and 4.9 Pa·s): the Bingham film, with
+    the Carbopol's yield stress and viscosity within 20 %, no meniscus, and the held-out gap
+    at the noise."""
     d = diagnose_shyshko(reference, starts=INDEPENDENT_STARTS)
-    named = [s["effect"] for s in d.named_effects]
-    assert named == ["herschel_bulkley"], d.rounds
-    film = d.final.effects["herschel_bulkley"]
-    assert film["flow_index"] == pytest.approx(1.0, abs=0.1)
-    assert film["yield_stress_Pa"] > 10.0  # the yield stress of the Carbopol (42 Pa)
-    assert d.gap_after <= 0.25 * d.gap_before
+    assert "capillary" not in [s["effect"] for s in d.named_effects], d.rounds
+    tau, mu = _bingham_film(d)
+    assert tau == pytest.approx(42.0, rel=0.2) and mu == pytest.approx(4.9, rel=0.2)
+    assert d.gap_after <= 1.2 * d.noise
     for speed in d.data.speeds():
-        assert d.r2["final"][speed] >= 0.97, speed
+        assert d.r2["final"][speed] >= 0.99, speed
 
 
 #: liquids of the independent reference: a power law of consistency k (Pa·sⁿ), no yield
@@ -145,16 +158,17 @@ def test_the_candidates_fitted_in_parallel_give_the_same_result_bit_for_bit(refe
             (r["effect"], r["gap_heldout_after"], r["params"]) for r in b]
 
 
-@pytest.mark.slow  # about 1 minute: four rounds of the forward selection
-def test_a_meniscus_hidden_in_independent_data_is_named_beside_the_film():
+@pytest.mark.slow  # about 3 minutes each: four rounds of the forward selection
+@pytest.mark.parametrize("gamma", [0.03, 0.065])
+def test_a_meniscus_hidden_in_independent_data_is_named_beside_the_film(gamma):
     """The squeeze-flow reference with its own meniscus (Willett's form, written in the
-    reference model, not pcdem's effect): the film, its yield and the meniscus are named, with
-    γ within 20 %, and every speed is then fitted with R² ≥ 0.95."""
-    gamma = 0.05
+    reference model, not pcdem's effect), at the two ends of the issue's range: the Bingham
+    film and the meniscus are named, γ within 20 %, and every speed is then fitted with
+    R² ≥ 0.95."""
     data = make_reference(ReferenceRecipe(surface_tension_N_per_m=gamma))
     d = diagnose_shyshko(data, starts=INDEPENDENT_STARTS)
-    named = [s["effect"] for s in d.named_effects]
-    assert {"lubrication", "film_yield", "capillary"} <= set(named), d.rounds
+    _bingham_film(d)
+    assert "capillary" in [s["effect"] for s in d.named_effects], d.rounds
     fitted = d.final.effects["capillary"]["surface_tension_N_per_m"]
     assert fitted == pytest.approx(gamma, rel=0.2)
     for speed in d.data.speeds():

@@ -41,6 +41,7 @@ def added(effect, params, u=U, u_dot=1e-3, wall=False):
 
 
 UNCAPPED = math.inf  # a yield effect's packed cap ω² when none is set
+NO_BRIDGE = 0.0  # a film effect's packed bridge volume when its film ends at the layers
 
 
 def _yield_path(speeds, dt=1e-4, params=(2e5, 1e-5, UNCAPPED), u=U):
@@ -408,30 +409,31 @@ def reynolds_force(h, h_edge, speed, mu, r_star):
 @pytest.mark.parametrize("gap", [1e-4, 5e-4, 1.5e-3])
 def test_squeeze_film_is_reynolds_pressure_over_the_paste_film(gap):
     mu, speed = 3.0, 2e-3
-    got = added(lubrication, (mu, 1e-6), u=2 * T - gap, u_dot=speed)
+    got = added(lubrication, (mu, 1e-6, NO_BRIDGE), u=2 * T - gap, u_dot=speed)
     assert got == pytest.approx(reynolds_force(gap, 2 * T, speed, mu, R / 2), rel=1e-7)
 
 
 def test_squeeze_film_tends_to_reynolds_6_pi_mu_r_star2_v_over_h_and_opposes_the_motion():
     mu, speed, gap = 3.0, 2e-3, 1e-6
     reynolds = 6.0 * math.pi * mu * (R / 2) ** 2 * speed / gap
-    assert added(lubrication, (mu, 1e-7), u=2 * T - gap, u_dot=speed) == pytest.approx(
+    assert added(lubrication, (mu, 1e-7, NO_BRIDGE), u=2 * T - gap, u_dot=speed) == pytest.approx(
         reynolds * (1 - gap / (2 * T)) ** 2, rel=1e-12)
-    assert added(lubrication, (mu, 1e-7), u=2 * T - gap, u_dot=speed) / reynolds > 0.998
-    separating = added(lubrication, (mu, 1e-7), u=2 * T - gap, u_dot=-speed)
+    assert added(lubrication, (mu, 1e-7, NO_BRIDGE), u=2 * T - gap, u_dot=speed) / reynolds > 0.998
+    separating = added(lubrication, (mu, 1e-7, NO_BRIDGE), u=2 * T - gap, u_dot=-speed)
     assert separating == pytest.approx(-reynolds * (1 - gap / (2 * T)) ** 2, rel=1e-12)
 
 
 def test_squeeze_film_is_cut_off_at_the_roughness_and_vanishes_as_the_layers_part():
     mu, speed, h_min = 3.0, 2e-3, 5e-5
-    at_cut = added(lubrication, (mu, h_min), u=2 * T - h_min, u_dot=speed)
+    at_cut = added(lubrication, (mu, h_min, NO_BRIDGE), u=2 * T - h_min, u_dot=speed)
     for gap in (2e-5, 0.0, -1e-5):  # inside the roughness, at core contact, cores overlapping
-        assert added(lubrication, (mu, h_min), u=2 * T - gap, u_dot=speed) == at_cut
-    assert added(lubrication, (mu, h_min), u=1e-9, u_dot=speed) == pytest.approx(0.0, abs=1e-9)
-    assert added(lubrication, (mu, h_min), u=-1e-4, u_dot=speed) == 0.0
+        assert added(lubrication, (mu, h_min, NO_BRIDGE), u=2 * T - gap, u_dot=speed) == at_cut
+    assert added(lubrication, (mu, h_min, NO_BRIDGE), u=1e-9, u_dot=speed) == pytest.approx(
+        0.0, abs=1e-9)
+    assert added(lubrication, (mu, h_min, NO_BRIDGE), u=-1e-4, u_dot=speed) == 0.0
     # at a wall: R* is the particle's radius and the film is its own layer
     c = contact(T - 2e-4, speed, 1e-4, R, T, 0.0, 0.0, True)  # the contract's wall: r_j = t_j = 0
-    wall = lubrication.apply(c, ZERO, np.array([mu, 1e-6]), np.zeros(0))[0]
+    wall = lubrication.apply(c, ZERO, np.array([mu, 1e-6, NO_BRIDGE]), np.zeros(0))[0]
     assert wall == pytest.approx(reynolds_force(2e-4, T, speed, mu, R), rel=1e-7)
 
 
@@ -455,7 +457,7 @@ def plastic_film_force(h, h_edge, tau, r_star):
                 epsrel=1e-10, limit=200)[0]
 
 
-def _film_path(speeds, params=(40.0, 1e-5, UNCAPPED), u=U, dt=1e-4):
+def _film_path(speeds, params=(40.0, 1e-5, UNCAPPED, NO_BRIDGE), u=U, dt=1e-4):
     hist = np.zeros(1)
     out = [film_yield.apply(contact(u, v, dt, R, T, R, T), ZERO, np.array(params), hist)[0]
            for v in speeds]
@@ -468,7 +470,7 @@ def test_film_yield_is_the_plastic_pressure_over_the_paste_film(gap):
     limit = film_yield.film_limit(gap, 2 * T, R / 2, tau)
     assert limit == pytest.approx(plastic_film_force(gap, 2 * T, tau, R / 2), rel=1e-7)
     # 15 µm > δ: held
-    forces = _film_path([1e-3] * 150, params=(tau, 1e-5, UNCAPPED), u=2 * T - gap)
+    forces = _film_path([1e-3] * 150, params=(tau, 1e-5, UNCAPPED, NO_BRIDGE), u=2 * T - gap)
     assert forces[-1] == pytest.approx(limit, rel=1e-12)
 
 
@@ -506,9 +508,9 @@ def test_film_forces_do_not_grow_with_the_aggregates_volume():
     volume = [paste_overlap_volume(U * k, R * k, T * k, R * k, T * k, False) for k in (1.0, s)]
     assert volume[1] / volume[0] == pytest.approx(s**3, rel=1e-12)
     # the squeeze film at equal strain rate (speed ∝ s): 6πμR*²v/h ∝ s², too
-    lub = [added(lubrication, (3.0, 1e-9), u=1.8 * T, u_dot=1e-3)]
+    lub = [added(lubrication, (3.0, 1e-9, NO_BRIDGE), u=1.8 * T, u_dot=1e-3)]
     c = contact(1.8 * T * s, 1e-3 * s, 1e-4, R * s, T * s, R * s, T * s, False)
-    lub.append(lubrication.apply(c, ZERO, np.array([3.0, 1e-9]), np.zeros(0))[0])
+    lub.append(lubrication.apply(c, ZERO, np.array([3.0, 1e-9, NO_BRIDGE]), np.zeros(0))[0])
     assert lub[1] / lub[0] == pytest.approx(s**2, rel=1e-12)
 
 

@@ -12,6 +12,8 @@ from scipy.integrate import quad
 from pcdem_cli.config.contact import ContactConfig
 from pcdem_cli.laws.contract import contact
 from pcdem_cli.laws.effects import film_yield, herschel_bulkley, lubrication, registry
+from pcdem_cli.laws.effects.common import film_edge
+from pcdem_cli.synth import squeeze_flow as sf
 from tests.laws.test_effects_library import UNCAPPED, ZERO
 
 R, T = 5e-3, 1e-3  # equal cores (R* = R/2), layers T: the film ends at H = 2T
@@ -67,7 +69,7 @@ def test_the_film_is_its_pressure_integrated_over_the_paste_film(tau, k, n, gap)
 def test_newtonian_without_yield_is_lubrication(gap, speed):
     mu = 4.9
     want = lubrication.apply(contact(2 * T - gap, speed, 1e-4, R, T, R, T), ZERO,
-                             np.array([mu, H_MIN]), np.zeros(0))[0]
+                             np.array([mu, H_MIN, 0.0]), np.zeros(0))[0]
     assert film_force(gap, speed, 0.0, mu, 1.0) == pytest.approx(want, rel=1e-12)
     assert film_force(gap, -speed, 0.0, mu, 1.0) == pytest.approx(-want, rel=1e-12)
 
@@ -77,7 +79,7 @@ def test_newtonian_without_yield_is_lubrication(gap, speed):
 def test_without_consistency_it_is_film_yield_along_any_path(speeds):
     row_hb = np.array(herschel_bulkley.pack(herschel_bulkley.Params(
         consistency_Pa_s_n=0.0, yield_stress_Pa=40.0, yield_displacement_m=DELTA)))
-    row_fy = np.array([40.0, DELTA, UNCAPPED])
+    row_fy = np.array([40.0, DELTA, UNCAPPED, 0.0])
     h_hb, h_fy = np.zeros(1), np.zeros(1)
     for v in speeds:
         c = contact(1.5e-3, v, 1e-4, R, T, R, T)
@@ -137,3 +139,40 @@ def test_its_step_limit_is_the_films_steepest_slope():
 def test_a_film_outside_a_pastes_range_is_refused(field, value):
     with pytest.raises(ValueError, match=field):
         ContactConfig(effects={"herschel_bulkley": {"consistency_Pa_s_n": 1.0, field: value}})
+
+
+# A film of fixed volume: the two-sphere test's bridge (calibrate/two_sphere_setup.py,
+# layers = "rupture"), against the squeeze-flow reference's own closed forms and quadrature
+# (synth/squeeze_flow.py: equal spheres, the wetted disc of a bridge of volume V; a bridge
+# between rough spheres measures its gap from the roughness's tops, h + h_r).
+BRIDGE_V, BRIDGE_T = 27e-9, 1.5e-3
+
+
+def _bridged(effect, fields, gap, speed, steps=1):
+    row = np.array(effect.pack(effect.Params(bridge_volume_m3=BRIDGE_V, **fields)))
+    hist = np.zeros(len(effect.HISTORY))
+    for _ in range(steps):
+        c = contact(2 * BRIDGE_T - gap, speed, 1e-4, R, BRIDGE_T, R, BRIDGE_T)
+        fn = effect.apply(c, ZERO, row, hist)[0]
+    return fn
+
+
+@pytest.mark.parametrize("gap", [1e-4, 1e-3, 2.8e-3])
+def test_a_bridge_film_ends_at_the_wetted_disc_of_its_volume(gap):
+    """A bridge's squeeze film has its gap offset by the roughness h_r (the reference's too),
+    its plastic film the true gap."""
+    assert film_edge(gap, 2 * BRIDGE_T, R / 2, BRIDGE_V) == pytest.approx(
+        sf.wetted_gap(gap, R, BRIDGE_V), rel=1e-14)
+    assert film_edge(gap, 2 * BRIDGE_T, R / 2, 0.0) == 2 * BRIDGE_T  # no bridge: the layers
+    speed, mu, tau, h_r = 8e-4, 4.9, 42.0, 5e-5
+    assert _bridged(lubrication, {"viscosity_Pa_s": mu, "min_gap_m": h_r}, gap, speed) == \
+        pytest.approx(sf.viscous_force(gap + h_r, speed, R, BRIDGE_V, mu), rel=1e-12)
+    assert _bridged(film_yield, {"yield_stress_Pa": tau}, gap, speed, steps=200) == \
+        pytest.approx(sf.plastic_force(gap, R, BRIDGE_V, tau), rel=1e-12)
+    k, n = 18.0, 0.7
+    want = sf.power_law_force(gap + h_r, speed, R, BRIDGE_V, k, n) + sf.plastic_force(
+        gap, R, BRIDGE_V, tau)
+    got = _bridged(herschel_bulkley, {"consistency_Pa_s_n": k, "flow_index": n,
+                                      "yield_stress_Pa": tau, "min_gap_m": h_r}, gap, speed,
+                   steps=200)
+    assert got == pytest.approx(want, rel=1e-7)

@@ -19,7 +19,8 @@ two-sphere data show a rate-independent force near contact.
 The force resists the motion at every speed alike; its sign change at rest is carried by the
 same elastic-plastic element as ``paste_yield`` (``common.yield_element``: a spring F/δ,
 capped at m_eff·ω² as ``paste_yield``'s, in series with a slider at ±F). Cores that overlap
-(h < 0) take the contact value.
+(h < 0) take the contact value. With ``bridge_volume_m3`` set the film ends at the wetted disc
+of a liquid bridge of that volume instead (``common.film_edge``), as ``lubrication``'s.
 
 τ_y is in the paste's own unit, Pa: the yield stress of the paste at hand (Carbopol's in the
 two-sphere test, the mix's cement paste in a specimen). K does not multiply it, as it does not
@@ -34,7 +35,7 @@ from numba import njit
 from pydantic import Field
 
 from pcdem_cli.laws.effects import common
-from pcdem_cli.laws.effects.common import core_radius, yield_element
+from pcdem_cli.laws.effects.common import core_radius, film_edge, yield_element
 from pcdem_cli.laws.effects.fitting import FittedField, Fitting
 from pcdem_cli.schema import Positive, StrictModel
 
@@ -45,7 +46,7 @@ SCALED_BY_K: tuple[str, ...] = ()
 #: penetration, ASTM C403) but a unit slip or a value scaled by K
 MAX_YIELD_STRESS_PA = 1.0e5
 HISTORY: tuple[str, ...] = ("force",)
-PARAMS = ("yield_stress", "yield_displacement", "cap_frequency_squared")
+PARAMS = ("yield_stress", "yield_displacement", "cap_frequency_squared", "bridge_volume")
 SIGNATURE = {"rate": "independent", "phase": "approach and separation, opposite to the motion",
              "range": "peaks at core contact, falls as the square root of the gap",
              "mix": "paste yield stress"}
@@ -74,10 +75,12 @@ class Params(StrictModel):
     cap_frequency_rad_per_s: Positive | None = Field(
         None, description="ω: the yield spring F/δ is at most m_eff·ω² (rad/s), as "
         "paste_yield's; none: uncapped")
+    bridge_volume_m3: Positive | None = common.bridge_volume_field()
 
 
 def pack(p: Params) -> list[float]:
-    return [p.yield_stress_Pa, p.yield_displacement_m, common.packed_cap(p)]
+    return [p.yield_stress_Pa, p.yield_displacement_m, common.packed_cap(p),
+            common.packed_bridge(p)]
 
 
 #: its spring is capped at m_eff·ω², as paste_yield's
@@ -108,8 +111,10 @@ def apply(c, f, params, hist):
     if c.u <= 0.0:
         hist[0] = 0.0
         return fn, ftx, fty, ftz, mx, my, mz
-    h_edge = c.t_i + c.t_j
-    limit = film_limit(h_edge - c.u, h_edge, core_radius(c.r_i, c.r_j, c.wall), params[0])
+    layers = c.t_i + c.t_j
+    r_star = core_radius(c.r_i, c.r_j, c.wall)
+    h_edge = film_edge(layers - c.u, layers, r_star, params[3])
+    limit = film_limit(layers - c.u, h_edge, r_star, params[0])
     held = yield_element(hist[0], limit, params[1], c.u_dot, c.dt, c.m_eff * params[2])
     hist[0] = held
     return fn + held, ftx, fty, ftz, mx, my, mz

@@ -5,7 +5,9 @@ and ``film_yield`` its plastic case (k = 0); both agree with it there to roundin
 
 Geometry as in ``lubrication``: cores of effective radius R* (a wall: R* = R_i) at core gap h on
 the axis, local gap h(s) = h + s²/(2R*), the film ending where the paste layers meet,
-h(a) = H = t_i + t_j, a² = 2R*(H − h); v = u̇ the approach speed.
+h(a) = H = t_i + t_j, a² = 2R*(H − h) (or, with ``bridge_volume_m3``, the wetted disc of a
+liquid bridge of that volume, ``common.film_edge``, its squeeze film's gap then offset by the
+roughness, ``common.film_gap``); v = u̇ the approach speed.
 
 Viscous part (a power-law film, τ = k·γ̇ⁿ). In a thin film of local thickness h the flux per
 unit circumference of a power-law fluid under the pressure gradient G = −dp/ds is
@@ -38,7 +40,7 @@ from numba import njit
 from pydantic import Field
 
 from pcdem_cli.laws.effects import common
-from pcdem_cli.laws.effects.common import core_radius, yield_element
+from pcdem_cli.laws.effects.common import core_radius, film_edge, film_gap, yield_element
 from pcdem_cli.laws.effects.film_yield import MAX_YIELD_STRESS_PA, film_limit
 from pcdem_cli.laws.effects.fitting import FittedField, Fitting
 from pcdem_cli.laws.effects.lubrication import MAX_VISCOSITY_PA_S
@@ -48,7 +50,7 @@ NAME = "herschel_bulkley"
 SCALED_BY_K: tuple[str, ...] = ()
 HISTORY: tuple[str, ...] = ("force",)
 PARAMS = ("consistency", "flow_index", "yield_stress", "min_gap", "yield_displacement",
-          "rate_floor", "cap_frequency_squared")
+          "rate_floor", "cap_frequency_squared", "bridge_volume")
 SIGNATURE = {"rate": "a yield stress plus a power law of the rate (index n)",
              "phase": "approach and separation, opposite to the motion",
              "range": "grows as the cores close (as h^((1-3n)/2) in a wide film), down to the "
@@ -101,11 +103,13 @@ class Params(StrictModel):
     cap_frequency_rad_per_s: Positive | None = Field(
         None, description="ω: the yield spring is at most m_eff·ω² (rad/s), as film_yield's; "
         "none: uncapped")
+    bridge_volume_m3: Positive | None = common.bridge_volume_field()
 
 
 def pack(p: Params) -> list[float]:
     return [p.consistency_Pa_s_n, p.flow_index, p.yield_stress_Pa, p.min_gap_m,
-            p.yield_displacement_m, p.rate_floor_m_per_s, common.packed_cap(p)]
+            p.yield_displacement_m, p.rate_floor_m_per_s, common.packed_cap(p),
+            common.packed_bridge(p)]
 
 
 def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
@@ -152,11 +156,12 @@ def apply(c, f, params, hist):
         hist[0] = 0.0
         return fn, ftx, fty, ftz, mx, my, mz
     r_star = core_radius(c.r_i, c.r_j, c.wall)
-    h_edge = c.t_i + c.t_j
-    limit = film_limit(h_edge - c.u, h_edge, r_star, params[2])
+    layers = c.t_i + c.t_j
+    h = layers - c.u
+    limit = film_limit(h, film_edge(h, layers, r_star, params[7]), r_star, params[2])
     held = yield_element(hist[0], limit, params[4], c.u_dot, c.dt, c.m_eff * params[6])
     hist[0] = held
-    gap = max(h_edge - c.u, params[3])
-    viscous = power_law_film(gap, h_edge, r_star, params[0], params[1], abs(c.u_dot),
-                             params[5])
+    gap = film_gap(h, params[3], params[7])  # the roughness as lubrication's
+    viscous = power_law_film(gap, film_edge(gap, layers, r_star, params[7]), r_star, params[0],
+                             params[1], abs(c.u_dot), params[5])
     return fn + held + math.copysign(viscous, c.u_dot), ftx, fty, ftz, mx, my, mz

@@ -14,7 +14,10 @@ of Pitois, Moucheront & Chateau (2000) for a bridge whose wetted disc ends at H.
 is the paste: it ends where the paste layers of the two particles meet, H = t_i + t_j (the
 local core gap equals the two layers' thickness there), so the force vanishes continuously as
 the layers part (u → 0) and needs no rupture rule of its own. h = t_i + t_j − u is the core gap
-(the contract's u is the overlap of the outer layers).
+(the contract's u is the overlap of the outer layers). With ``bridge_volume_m3`` set the film
+is instead a liquid bridge of that volume, ending at its wetted disc, H² = h² + V/(πR*)
+(``common.film_edge``; the two-sphere test's bridge, whose film spreads as the spheres part),
+and its gap is measured from the roughness's tops, h + h_min (``common.film_gap``).
 
 The force grows as 1/h as the cores close; real surfaces touch through their roughness, so h is
 cut off at h_min (F uses max(h, h_min), the usual DEM cut-off of lubrication forces; also when
@@ -35,7 +38,8 @@ import math
 from numba import njit
 from pydantic import Field
 
-from pcdem_cli.laws.effects.common import core_radius
+from pcdem_cli.laws.effects import common
+from pcdem_cli.laws.effects.common import core_radius, film_edge, film_gap
 from pcdem_cli.laws.effects.fitting import FittedField, Fitting
 from pcdem_cli.schema import Positive, StrictModel
 
@@ -46,7 +50,7 @@ MAX_VISCOSITY_PA_S = 1.0e4
 #: a film law in the paste's own unit (Pa·s): K does not scale it (module docstring)
 SCALED_BY_K: tuple[str, ...] = ()
 HISTORY: tuple[str, ...] = ()
-PARAMS = ("viscosity", "min_gap")
+PARAMS = ("viscosity", "min_gap", "bridge_volume")
 SIGNATURE = {"rate": "linear", "phase": "approach and separation, opposite to the motion",
              "range": "grows as 1/h as the cores close, down to the roughness cut-off",
              "mix": "paste viscosity (w/c), aggregate roughness"}
@@ -73,10 +77,11 @@ class Params(StrictModel):
         "0.01-10 Pa·s, Carbopol's 4.9")
     min_gap_m: Positive = Field(5.0e-5, description="h_min: roughness cut-off of the core gap "
                                 "(m); the force uses max(h, h_min)")
+    bridge_volume_m3: Positive | None = common.bridge_volume_field()
 
 
 def pack(p: Params) -> list[float]:
-    return [p.viscosity_Pa_s, p.min_gap_m]
+    return [p.viscosity_Pa_s, p.min_gap_m, common.packed_bridge(p)]
 
 
 def step_limits(p: Params, volume_m3: float, radius_m: float) -> tuple[float, float]:
@@ -91,8 +96,9 @@ def apply(c, f, params, hist):
     if c.u <= 0.0:
         return fn, ftx, fty, ftz, mx, my, mz
     r_star = core_radius(c.r_i, c.r_j, c.wall)
-    h_edge = c.t_i + c.t_j
-    g = max(h_edge - c.u, params[1])
+    layers = c.t_i + c.t_j
+    g = film_gap(layers - c.u, params[1], params[2])
+    h_edge = film_edge(g, layers, r_star, params[2])
     if g >= h_edge:
         return fn, ftx, fty, ftz, mx, my, mz
     film = 1.0 - g / h_edge
