@@ -156,12 +156,19 @@ def ca_travel(paper: Path) -> str:
 
 
 def diagnosis_film(paper: Path) -> str:
-    """The film the two-sphere diagnosis of the committed run names, and its fit."""
+    """The Bingham film the two-sphere diagnosis of the committed run names (the
+    Herschel-Bulkley film, or its two parts, the yield film and the squeeze film), its values
+    and its fit."""
     d = json.loads((paper / "two_sphere" / "diagnosis" / "diagnosis.json").read_text("utf-8"))
-    (film,) = [s for s in d["named_effects"] if s["effect"] == "herschel_bulkley"]
-    p = film["params"]
-    return (f"n = {p['flow_index']:.2f}, τ_y = {p['yield_stress_Pa']:.0f} Pa; held-out gap "
-            f"{film['gap_heldout_after']:.3f}, twice the noise; R² ≥ "
+    named = {s["effect"]: s["params"] for s in d["named_effects"]}
+    if "herschel_bulkley" in named:
+        p = named["herschel_bulkley"]
+        film = f"n = {p['flow_index']:.2f}, τ_y = {p['yield_stress_Pa']:.0f} Pa"
+    else:
+        film = (f"τ_y = {named['film_yield']['yield_stress_Pa']:.0f} Pa, μ = "
+                f"{named['lubrication']['viscosity_Pa_s']:.2f} Pa·s")
+    times = d["gap_after"] / d["noise_of_peak"]
+    return (f"{film}; held-out gap {d['gap_after']:.3f}, {times:.1f} times the noise; R² ≥ "
             f"{min(d['r2_after'].values()):.3f} at every speed")
 
 

@@ -207,6 +207,8 @@ def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, poo
         if first not in RICHER or RICHER[first][0] in current.effects:
             continue
         richer, embed = RICHER[first]
+        if redundant(richer, [e for e in current.effects if e != first]):
+            continue  # beside another special case of it: the same film twice
         start = embed(current.effects[first]) if embed else None
         joint = PARTS.get(frozenset((first, second)))
         if joint is not None:

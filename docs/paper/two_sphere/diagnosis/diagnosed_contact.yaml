@@ -1,19 +1,19 @@
 # Contact law diagnosed by 'pcdem diagnose shyshko' on the shipped reference (squeeze flow)
-# named effects, in the order added: herschel_bulkley; values absolute (K = 1, the paste of the test)
+# named effects, in the order added: lubrication, film_yield; values absolute (K = 1, the paste of the test)
 contact:
   scaling_K: 1.0
   burger:
     alpha: 1.0e-10
-    beta: 1.0174870595856647
-    psi: 1.0272525243988526
-    kelvin_stiffness_base_N_per_m4: 10683411.738408467
-    kelvin_viscosity_base_N_s_per_m4: 18114.920381772896
-    maxwell_stiffness_base_N_per_m4: 8087471370.362536
-    maxwell_viscosity_base_N_s_per_m4: 37245414.0752462
+    beta: 1.0192805625487797
+    psi: 0.6991513284603387
+    kelvin_stiffness_base_N_per_m4: 97740862.83066027
+    kelvin_viscosity_base_N_s_per_m4: 26743697.180132605
+    maxwell_stiffness_base_N_per_m4: 819743164673.9747
+    maxwell_viscosity_base_N_s_per_m4: 11455388.243038844
   effects:
-    herschel_bulkley:
-      consistency_Pa_s_n: 4.32357814986592
-      flow_index: 0.8959809163056031
-      yield_stress_Pa: 28.003183391187232
-      min_gap_m: 3.791619409804185e-05
-      yield_displacement_m: 4.479991693675159e-06
+    lubrication:
+      viscosity_Pa_s: 2.548319487222874
+      min_gap_m: 3.856695475621604e-05
+    film_yield:
+      yield_stress_Pa: 31.492884895702502
+      yield_displacement_m: 4.619531097401687e-06
