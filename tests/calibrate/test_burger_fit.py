@@ -37,7 +37,7 @@ def _synthetic(params, speed=200.0, noise=0.01, seed=3, setup=SETUP):
     ("volume", ("psi", "alpha")),
     # the layers part where the record ends (u = 0 at 3 mm): u_β < 0 lies beyond it, so β
     # leaves no trace either
-    ("rupture", ("psi", "alpha", "beta")),
+    pytest.param("rupture", ("psi", "alpha", "beta"), marks=pytest.mark.slow),
 ])
 def test_table2_parameters_are_recovered_within_their_uncertainty(layers, unseen):
     setup = TwoSphereSetup(layers=layers)
