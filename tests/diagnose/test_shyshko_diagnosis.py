@@ -17,7 +17,8 @@ from pcdem_cli.synth.two_sphere_model import ModelRecipe, make_model_data
 
 STARTS = 6  # multi-starts of the law alone (the command's default is 12)
 INDEPENDENT_STARTS = 12  # on the independent data (slow tests): the command's default
-RUPTURE = TwoSphereSetup(layers="rupture")  # the layers to the bridge's rupture, the films that bridge
+#: the layers to the bridge's rupture, the films that bridge
+RUPTURE = TwoSphereSetup(layers="rupture")
 #: each effect at a size that matters at some speed without swamping the law
 HIDDEN = {
     "paste_yield": {"yield_base_N_per_m3": 1.0e3},
