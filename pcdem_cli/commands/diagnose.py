@@ -66,11 +66,11 @@ def shyshko(
     label = "the shipped reference (squeeze flow)" if data is None else str(data)
     measured = read_two_sphere(shyshko_reference_csv() if data is None else data)
     fit, held = choose_speeds(measured, fit_speeds or None)  # a bad choice fails before work
-    typer.echo(f"fitting on {', '.join(f'{s:g}' for s in fit)} mm/min, judging on "
-               f"{', '.join(f'{s:g}' for s in held)} ({starts} starts)...", err=True)
     setup = TwoSphereSetup(core_radius_m=0.5e-3 * sphere_diameter_mm,
                            bridge_volume_m3=1e-9 * bridge_volume_uL,
                            layers=two_sphere_layers(layers))
+    typer.echo(f"fitting on {', '.join(f'{s:g}' for s in fit)} mm/min, judging on "
+               f"{', '.join(f'{s:g}' for s in held)} ({starts} starts)...", err=True)
     d = diagnose_shyshko(measured, fit_speeds or None, starts, seed, setup,
                          progress=lambda line: typer.echo(f"  {line}", err=True),
                          candidates=effects or None, workers=workers)

@@ -115,6 +115,8 @@ def test_bad_effects_files_exit_2_with_one_line(monkeypatch, capsys, tmp_path, t
      "contact_angle_rad: Input should be less than"),
     (["diagnose", "shyshko", "--fit-speed", "33"], "--fit-speed 33 not in the data"),
     (["diagnose", "shyshko", "--candidate", "glue"], "--candidate 'glue': allowed "),
+    (["diagnose", "shyshko", "--layers", "half"], "--layers 'half': allowed volume, rupture"),
+    (["calibrate", "shyshko", "--layers", "half"], "--layers 'half': allowed volume, rupture"),
 ])
 def test_user_mistakes_exit_2_with_one_line(monkeypatch, capsys, tmp_path, args, message):
     code, _, err = pcdem_main(monkeypatch, capsys, *args, "--out", tmp_path / "x")
