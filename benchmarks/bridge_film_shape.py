@@ -13,6 +13,8 @@ import math
 import numpy as np
 from scipy.optimize import least_squares
 
+from pcdem_cli.laws.effects.common import film_edge
+from pcdem_cli.laws.effects.film_yield import film_limit
 from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
 
 R, V, LAYERS = 5e-3, 27e-9, 2.35e-3  # sphere radius, bridge volume, 2t of the volume mapping
@@ -21,20 +23,16 @@ FIT, HELD = (200.0, 10.0), (100.0, 50.0, 20.0)
 
 
 def film_force(p, h, h_dot, edge, roughness):
-    """The Bingham film's force (N, + apart) at surface gap h for coordinates p (log10)."""
+    """The Bingham film's force (N, + apart) at surface gap h for coordinates p (log10): the
+    library's plastic film and bridge edge (``film_yield.film_limit``, ``common.film_edge``),
+    the squeeze film with either roughness rule."""
     mu, tau, h_r = 10.0 ** p[0], 10.0 ** p[1], 10.0 ** p[2]
+    volume = V if edge == "bridge" else 0.0
     g = h + h_r if roughness == "offset" else max(h, h_r)
-
-    def end(x):  # the gap at the film's edge
-        return math.sqrt(x * x + V / (math.pi * R_STAR)) if edge == "bridge" else LAYERS
-
-    viscous = 0.0 if g >= end(g) else (
-        6.0 * math.pi * mu * R_STAR**2 * abs(h_dot) / g * (1.0 - g / end(g)) ** 2)
-    hp = max(h, 0.0)
-    plastic = 0.0
-    if hp < end(hp):
-        a, root = math.sqrt(2 * R_STAR * (end(hp) - hp)), math.sqrt(2 * R_STAR * hp)
-        plastic = 4 * math.pi * tau * R_STAR * (a - (root * math.atan(a / root) if root else 0))
+    end = film_edge(g, LAYERS, R_STAR, volume)
+    viscous = 0.0 if g >= end else (
+        6.0 * math.pi * mu * R_STAR**2 * abs(h_dot) / g * (1.0 - g / end) ** 2)
+    plastic = film_limit(h, film_edge(h, LAYERS, R_STAR, volume), R_STAR, tau)
     return -math.copysign(viscous + plastic, h_dot)
 
 

@@ -83,7 +83,7 @@ class TwoSphereSetup:
         own = get_effect(effect).Params.model_fields
         return {k: v for k, v in self.held_fields.items() if k in own}
 
-    def holding(self, effects: dict) -> dict:
+    def with_held(self, effects: dict) -> dict:
         """``{effect: fields}`` with the held fields each effect has added (a field given keeps
         its value): pcdem's own law with effects on, on this setup (``synth``)."""
         return {name: {**self.held_for(name), **(fields or {})} for name, fields in

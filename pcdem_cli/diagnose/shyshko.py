@@ -202,7 +202,7 @@ def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, poo
     effect (``select.MAX_HELDOUT_RATIO``): the pair is that form already, whose fit starts
     from the pair's values."""
     curves = [split.data.curves[s] for s in split.fit_s]
-    trials = {}
+    trials, bounds = {}, {}
     for first in current.effects:
         if first not in RICHER or RICHER[first][0] in current.effects:
             continue
@@ -211,6 +211,7 @@ def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, poo
             continue  # beside another special case of it: the same film twice
         start = embed(current.effects[first]) if embed else None
         joint = PARTS.get(frozenset((first, second)))
+        bounds[first] = 1.0 + SAME_GAP if joint is None else MAX_HELDOUT_RATIO
         if joint is not None:
             start = joint({first: current.effects[first], second: patched.effects[second]})
         args = (holding(TWO_SPHERE[richer], split.setup), without(current, first), curves,
@@ -222,8 +223,7 @@ def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, poo
         fit = trial.result() if pool else trial
         model = split.model(fit)
         held = split.gaps(model)[1]
-        bound = (MAX_HELDOUT_RATIO if frozenset((first, second)) in PARTS else 1.0 + SAME_GAP)
-        if held <= bound * with_second and (best is None or held < best[3]):
+        if held <= bounds[first] * with_second and (best is None or held < best[3]):
             best = (fit, model, first, held, with_second)
     return best
 

@@ -48,7 +48,7 @@ def packed_effects(effects: dict) -> np.ndarray:
 def make_model_data(recipe: ModelRecipe, histories: TwoSphereData,
                     setup: TwoSphereSetup = TwoSphereSetup()) -> TwoSphereData:
     template = burger.pack(ContactConfig(scaling_K=1.0))
-    row = packed_effects(setup.holding(recipe.effects))
+    row = packed_effects(setup.with_held(recipe.effects))
     rng = np.random.default_rng(recipe.seed)
     curves = {}
     for speed in histories.speeds():
