@@ -34,10 +34,17 @@ class TimeStepConfig(StrictModel):
     fixed_s: Positive | None = Field(None, description="the step when policy is 'fixed'")
     from_contacts: bool = Field(
         True,
-        description="auto, rest and compaction: before every sample, the stable step of the "
-        "contacts that exist (a per-particle bound on the network's largest eigenvalue, core "
-        "springs where cores may touch before the next sample) times contacts_safety_factor; "
+        description="auto: before every sample of the rest and the compaction, the stable step "
+        "of the contacts that exist (a per-particle bound on the network's largest eigenvalue, "
+        "core springs where cores may touch before the next sample) times "
+        "contacts_safety_factor; "
         "false: the worst-case bound above throughout (docs/run.md, Numerics)",
+    )
+    settling_from_contacts: bool = Field(
+        True,
+        description="with from_contacts, the pour and the strike-off too: the step chosen "
+        "from the contacts every ~20 steps over a horizon of three such chunks (particles fall "
+        "at up to 2 m/s); false: their worst-case bound, as before (docs/run.md, Numerics)",
     )
     contacts_safety_factor: float = Field(
         0.5, gt=0.0, lt=1.0,

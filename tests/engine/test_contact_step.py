@@ -17,6 +17,7 @@ from pcdem_cli.laws.contact_force import packed_params
 from pcdem_cli.laws.geometry import paste_overlap_volume
 from pcdem_cli.protocols.specimen import step
 from pcdem_cli.protocols.specimen.numerics import StageNumerics
+from pcdem_cli.protocols.specimen.stage import RunContext, StageClock
 
 CORE, LAYER = 4.0e-3, 0.4e-3
 OUTER = CORE + LAYER
@@ -187,6 +188,53 @@ def test_a_pair_driven_into_core_contact_at_the_press_speed_meets_it_at_the_core
             touched += 1
             assert dt <= core_limit * (1.0 + 1e-12)
     assert touched > 0
+
+
+class _WatchedChunks(RunContext):
+    """A stage context that walks each chunk step by step and keeps, per chunk, its step, the
+    step chosen for it and the closest the two cores came in it (m; negative: touching)."""
+
+    def __init__(self, sim):
+        super().__init__(sim, None, None)
+        self.chunks = []
+
+    def tick(self, clock, interval_s):
+        steps = int(math.ceil(interval_s / self.sim.dt - 1e-9))
+        closest = math.inf
+        for _ in range(steps):
+            self.sim.run(1)
+            x = self.sim.particles.position
+            closest = min(closest, x[1, 0] - x[0, 0] - 2.0 * CORE)
+        clock.steps += steps
+        clock.time_s += steps * self.sim.dt
+        self.chunks.append((self.sim.dt, clock.chosen_step_s, closest))
+
+
+def test_a_falling_pair_meets_core_contact_at_the_core_step_in_the_settling_chunks():
+    """The pour's impacts: two particles of true mass closing at 2 m/s, their layers 1 mm
+    apart, the step chosen before every chunk (``step.advance_settling``) as the pour does.
+    Every chunk in which the cores touch was walked at a step the core spring is stable at;
+    apart, the step is the guards' (longer), and it grows back by at most the growth factor
+    per chunk."""
+    contact = ContactConfig(scaling_K=1.0, effects={}, core={"stiffness_N_per_m": 50 * K_CORE})
+    sim = _pair_sim(1.0e-3, speed=1.0, contact=contact)
+    tables = _tables()._replace(core_stiffness=50 * K_CORE)
+    stage = StageNumerics(dt_s=1e-8, mass_scaling=1.0, spring_limit_s=1.0,
+                          viscous_limit_s=math.inf, contact_safety=0.5)
+    mu_n = 2.0 / sim.particles.mass_inertial[0]
+    core_limit = 2.0 * 0.5 / math.sqrt(50 * K_CORE * mu_n)
+    ctx = _WatchedChunks(sim)
+    step.advance_settling(ctx, StageClock(), stage, tables, 4.0e-3)
+    steps = [dt for dt, _, _ in ctx.chunks]
+    chosen = [c for _, c, _ in ctx.chunks]
+    touching = [dt for dt, _, closest in ctx.chunks if closest < 0.0]
+    assert touching and max(touching) <= core_limit * (1.0 + 1e-12)
+    assert max(steps) > 2.0 * core_limit  # it is not the core's step throughout ...
+    assert all(b <= step.SETTLING_GROWTH * a * (1.0 + 1e-12)
+               for a, b in zip(chosen, chosen[1:], strict=False))  # ... and grows back slowly
+    # no blow-up: the cores bounce, at most the leapfrog's few % of error on the rebound at
+    # ω·dt = 1
+    assert 0.5 < np.abs(sim.particles.velocity).max() < 1.05
 
 
 def test_a_stage_without_the_contact_safety_keeps_its_worst_case_step():

@@ -32,7 +32,7 @@ from . import observe
 from .numerics import mean_outer_diameter
 from .scene import COMPACTION_SKIN_FRACTION, PLATE, plate, set_inertia_scaling, skin
 from .stage import RunContext, StageClock, base_sample
-from .step import contact_tables, quasi_static_step, stage_params
+from .step import compaction_tables, quasi_static_step, stage_params
 
 NAME = "compaction"
 
@@ -105,7 +105,7 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     stop_reason = None
     ctx.snapshot(name)
     stage_params(ctx)
-    tables = contact_tables(cfg, ctx.numerics, sim.particles)
+    tables = compaction_tables(ctx)
     while stop_reason is None:
         if preload_displacement is None and not np.any(sim.wall_history[:, PLATE, 0]):
             follow_bed(sim)

@@ -45,8 +45,13 @@ def estimate(cfg: MixConfig, rest: bool = True) -> CostEstimate:
     """``rest``: the specimen rests before the press (a full run); a specimen run for its
     curve only (``curves``) does not.
 
-    The pour and the strike-off run at their fixed step, which the effects' springs and
-    dashpots shorten at their full paste overlap: priced so. The rest and the compaction take
+    The pour and the strike-off are priced at their worst-case step, which the effects'
+    springs and dashpots shorten at their full paste overlap: an upper bound with
+    ``time_step.settling_from_contacts`` (their step then follows the contacts too; measured,
+    ``benchmarks/settling_step.py``: the same mean step for the shipped model's pour and the
+    films', 1.3-1.9 times longer in the shipped strike-off, 2.2 and 6.3 times longer in the pour
+    and the strike-off of the diagnosis's stiffest wall-shear trial; no rule found that prices
+    both the films and the wall shear, so the bound stays). The rest and the compaction take
     the step of the contacts that exist (``step.py``, with ``time_step.from_contacts``), where
     an effect's spring is that of its actual, mostly small overlap: priced at the step of the
     model without the effects (measured on the diagnosis's G0.22 trials with a wall shear of

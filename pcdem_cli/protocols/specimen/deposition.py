@@ -1,7 +1,8 @@
 """Deposition (§6.1): the placed particles fall by gravity into mould and funnel and settle.
 
-True masses (inertia scaling would only slow the fall), the settling time step, and the
-config's local non-viscous damping as a settling aid. Settled means: the kinetic energy per
+True masses (inertia scaling would only slow the fall), the settling time step (the worst-case
+bound, or the step of the contacts that exist, ``step.advance_settling``), and the config's local
+non-viscous damping as a settling aid. Settled means: the kinetic energy per
 particle is below ``settled_kinetic_ratio`` · m̄·g·d̄ after at least ``min_time_s``. A bed that has
 not settled by ``max_time_s`` goes on to the strike-off, and the stage result says so.
 
@@ -16,6 +17,7 @@ import numpy as np
 
 from ...engine.state import FLAG_FIXED
 from .stage import RunContext, StageClock, base_sample
+from .step import advance_settling, contact_tables
 
 NAME = "deposition"
 #: gap between a released lift's lowest particle and the bed's top, in smallest outer diameters
@@ -34,11 +36,13 @@ def run(ctx: RunContext, lifts: np.ndarray | None = None) -> dict:
     n_lifts = 1 if lifts is None else int(lifts.max()) + 1
     if n_lifts > 1:
         sim.particles.flags[lifts[sim.particles.ids] > 0] |= FLAG_FIXED
+    n = ctx.numerics
+    tables = contact_tables(ctx.cfg, n.settling, n.core_stiffness_settling_N_per_m, sim.particles)
     settled_lifts = 0
     for k in range(n_lifts):
         if k > 0:
             _release(sim, lifts, k)
-        settled, sample = _settle(ctx, clock, progress, k, n_lifts)
+        settled, sample = _settle(ctx, clock, progress, tables, k, n_lifts)
         settled_lifts += settled
     if progress is not None:
         progress.done()
@@ -48,13 +52,15 @@ def run(ctx: RunContext, lifts: np.ndarray | None = None) -> dict:
             "kinetic_ratio": sample["kinetic_ratio"]}
 
 
-def _settle(ctx, clock, progress, k, n_lifts) -> tuple[bool, dict]:
-    """Run until the bed has settled or the lift's time is up."""
+def _settle(ctx, clock, progress, tables, k, n_lifts) -> tuple[bool, dict]:
+    """Run until the bed has settled or the lift's time is up (``tables``: the settling
+    contacts', ``step.contact_tables``)."""
     dep = ctx.cfg.protocol.deposition
     start = clock.time_s
     while True:
-        ctx.tick(clock, dep.sampling_interval_s)
+        advance_settling(ctx, clock, ctx.numerics.settling, tables, dep.sampling_interval_s)
         sample = base_sample(ctx.sim, clock.time_s, ctx.time_s)
+        sample["dt_s"] = ctx.sim.dt
         ctx.record(NAME, sample)
         elapsed = clock.time_s - start
         settled = elapsed >= dep.min_time_s and sample["kinetic_ratio"] < dep.settled_kinetic_ratio

@@ -51,9 +51,10 @@ every sampling interval, ``contact_safety`` times the stable step of the contact
 is (``engine.contact_step``: a per-particle bound on its largest eigenvalue over the contacts
 that exist or may form within the interval, core springs counted where cores may touch), no
 longer than the travel guard allows and, by default, never shorter than the worst-case step
-(``step.quasi_static_step``). The deposition and the strike-off keep the worst-case step:
-particles fall at up to 2 m/s onto the bed, so the horizon of any interval reaches core
-contact somewhere (their cost is a tenth of a run's).
+(``step.quasi_static_step``). The deposition and the strike-off do the same
+(``time_step.settling_from_contacts``) in chunks of about 20 steps (``step.advance_settling``):
+particles fall at up to 2 m/s onto the bed, so a horizon of three 0.01 s samples would reach
+core contact everywhere, and one of three chunks reaches only the contacts about to form.
 """
 
 import dataclasses
@@ -171,9 +172,12 @@ def choose_numerics(cfg: MixConfig, pop: Population,
     compaction = _stage(n.time_step, max(k_core, k_paste) + k_effects, m_min, f_step, eta)
     compaction = dataclasses.replace(compaction, mass_scaling=f, scaling_diameter_m=d_ref)
     if n.time_step.policy == "auto" and n.time_step.from_contacts:
-        compaction = dataclasses.replace(compaction,
-                                         contact_safety=n.time_step.contacts_safety_factor,
-                                         worst_case_floor=n.time_step.worst_case_floor)
+        from_contacts = {"contact_safety": n.time_step.contacts_safety_factor,
+                         "worst_case_floor": n.time_step.worst_case_floor}
+        compaction = dataclasses.replace(compaction, **from_contacts)
+        if n.time_step.settling_from_contacts:
+            settling = dataclasses.replace(settling, **from_contacts)
+            strike = dataclasses.replace(strike, **from_contacts)
     return RunNumerics(k_core, k_settle, k_paper, k_core / k_paper, f_max, inertial, settling,
                        strike, compaction)
 

@@ -18,7 +18,7 @@ import numpy as np
 from ...engine.simulation import Simulation
 from .scene import set_inertia_scaling
 from .stage import RunContext, StageClock, base_sample
-from .step import contact_tables, quasi_static_step, stage_params
+from .step import compaction_tables, quasi_static_step, stage_params
 
 NAME = "rest"
 
@@ -52,7 +52,7 @@ def run(ctx: RunContext) -> dict:
         interval = cfg.protocol.compaction.sampling_interval_s
         progress = ctx.progress_for(NAME)
         stage_params(ctx)
-        tables = contact_tables(cfg, ctx.numerics, sim.particles)
+        tables = compaction_tables(ctx)
         while clock.time_s < duration - 1e-9:
             sim.dt = quasi_static_step(sim, stage_numerics, tables, interval)
             ctx.tick(clock, interval)

@@ -24,6 +24,8 @@ class StageClock:
     def __init__(self):
         self.time_s = 0.0
         self.steps = 0
+        #: the step a stage chose from its contacts for its last chunk (``step.advance_settling``)
+        self.chosen_step_s: float | None = None
 
     def tick(self, sim: Simulation, interval_s: float) -> None:
         steps = advance(sim, interval_s)

@@ -1,4 +1,5 @@
-"""The step of a quasi-static stage (the rest, the compaction), chosen before every sample.
+"""The step of a stage chosen from its contacts: before every sample (the rest, the compaction)
+or every chunk of steps (the pour, the strike-off).
 
 With ``StageNumerics.contact_safety`` set (``numerics.time_step.from_contacts``, the default),
 the step is that fraction of the stable step of the contacts that exist
@@ -24,8 +25,16 @@ worst-case step), so under the press, where the yield springs at their
 cap make it shorter than the worst case, it would only add steps (docs/run.md, "Numerics").
 
 The interval is then cut into equal steps no longer than that, so samples stay on the press's
-acquisition times. Without ``contact_safety``, ``StageNumerics.dt_s``
-(the worst-case bound) throughout.
+acquisition times.
+
+The settling stages (``advance_settling``) cannot look a whole sample ahead: particles fall at
+up to 2 m/s, and three 0.01 s samples of closing at that speed would reach core contact for
+every listed pair. They choose the step again after about ``SETTLING_CHUNK_STEPS`` steps, the
+horizon three chunks (the stable step counts what may close within three chunks' spans), and
+let it grow by at most ``SETTLING_GROWTH`` from one chunk's step (or the worst case) to the next,
+so that a chunk holds about ``SETTLING_CHUNK_STEPS`` steps.
+
+Without ``contact_safety``, ``StageNumerics.dt_s`` (the worst-case bound) throughout.
 """
 
 import math
@@ -48,6 +57,10 @@ TRAVEL_FRACTION = 0.05
 SKIN_FRACTION = 0.1
 #: nodes of the spring and dashpot tables over the paste volume
 TABLE_NODES = 257
+#: a settling stage chooses its step again after about this many steps
+SETTLING_CHUNK_STEPS = 20
+#: and lengthens it by at most this factor from one chunk to the next
+SETTLING_GROWTH = 2.0
 
 
 def stage_params(ctx) -> None:
@@ -58,13 +71,13 @@ def stage_params(ctx) -> None:
                                    n.compaction.frequency_rad_per_s)
 
 
-def contact_tables(cfg: MixConfig, numerics, particles) -> ContactTables:
-    """The tables ``engine.contact_step`` takes for the compaction's contacts (``numerics``: a
-    ``RunNumerics``): the stiffest normal spring and the explicit dashpot of the law and its
-    uncapped effects, and the capped effects' springs before their cap (their ``step_limits``),
-    at V_u = k·dv up to full paste overlap of the largest of ``particles`` (pair or wall)."""
-    stage = numerics.compaction
-    core_stiffness = numerics.core_stiffness_N_per_m
+def contact_tables(cfg: MixConfig, stage: StageNumerics, core_stiffness: float,
+                   particles) -> ContactTables:
+    """The tables ``engine.contact_step`` takes for a stage's contacts (``stage``: its
+    ``StageNumerics``, whose ω caps the yield springs; ``core_stiffness``: the cores' spring
+    then): the stiffest normal spring and the explicit dashpot of the law and its uncapped
+    effects, and the capped effects' springs before their cap (their ``step_limits``), at
+    V_u = k·dv up to full paste overlap of the largest of ``particles`` (pair or wall)."""
     contact = stage_contact(cfg, core_stiffness, stage.frequency_rad_per_s)
     law = registry.get_law(contact.law)
     row = law.pack(contact)
@@ -82,6 +95,12 @@ def contact_tables(cfg: MixConfig, numerics, particles) -> ContactTables:
         spring[k], dashpot[k], capped[k] = k_law + k_eff, c_law + c_eff + c_cap, k_cap
     return ContactTables(float(volumes[1]), spring, dashpot, capped,
                          stage.frequency_rad_per_s**2, float(core_stiffness))
+
+
+def compaction_tables(ctx) -> ContactTables:
+    """``contact_tables`` of the rest and the compaction (the compaction's numerics)."""
+    n = ctx.numerics
+    return contact_tables(ctx.cfg, n.compaction, n.core_stiffness_N_per_m, ctx.sim.particles)
 
 
 def contact_step(sim, stage: StageNumerics, tables, interval_s: float) -> float:
@@ -114,3 +133,22 @@ def quasi_static_step(sim, stage: StageNumerics, tables, interval_s: float) -> f
     if stage.contact_safety is None:
         return stage.dt_s
     return interval_s / math.ceil(interval_s / contact_step(sim, stage, tables, interval_s))
+
+
+def advance_settling(ctx, clock, stage: StageNumerics, tables, interval_s: float) -> None:
+    """Run ``interval_s`` of a settling stage (the pour, the strike-off) on ``ctx``'s clock:
+    from the contacts when the stage says so, in chunks of about ``SETTLING_CHUNK_STEPS`` steps,
+    each chunk's step chosen before it over a horizon of ``CLOSING_MARGIN`` chunks (module
+    docstring); else at the stage's worst-case step."""
+    if stage.contact_safety is None:
+        ctx.tick(clock, interval_s)
+        return
+    sim = ctx.sim
+    end = clock.time_s + interval_s
+    while clock.time_s < end - 1e-3 * stage.dt_s:
+        # grown from the last chunk's choice, not from the step that ended the last interval
+        longest = SETTLING_GROWTH * (clock.chosen_step_s or sim.dt)
+        span = min(end - clock.time_s, SETTLING_CHUNK_STEPS * longest)
+        clock.chosen_step_s = min(contact_step(sim, stage, tables, span), longest)
+        sim.dt = span / math.ceil(span / clock.chosen_step_s)
+        ctx.tick(clock, span)

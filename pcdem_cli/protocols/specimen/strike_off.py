@@ -16,13 +16,15 @@ from ...engine.walls import retired
 from . import observe
 from .scene import FUNNEL, law_params, set_inertia_scaling
 from .stage import RunContext, StageClock, base_sample
+from .step import advance_settling, contact_tables
 
 NAME = "strike_off"
 
 
-def stiffen(ctx: RunContext, fraction: float) -> None:
+def stiffen(ctx: RunContext, fraction: float) -> float:
     """Core stiffness a ``fraction`` (0-1) of the way, geometrically, from the settling value
-    to the compaction's, the inertia scaled with it so that the step stays the same."""
+    to the compaction's, the inertia scaled with it so that the step stays the same; returns
+    the stiffness (N/m)."""
     n = ctx.numerics
     k0, k1 = n.core_stiffness_settling_N_per_m, n.core_stiffness_N_per_m
     k = k0 * (k1 / k0) ** min(max(fraction, 0.0), 1.0)
@@ -31,6 +33,7 @@ def stiffen(ctx: RunContext, fraction: float) -> None:
     reference = k1 / n.strike_off.mass_scaling
     set_inertia_scaling(ctx.sim, min(max(1.0, k / reference), n.strike_off.mass_scaling))
     ctx.sim.params[:] = law_params(ctx.cfg, k, n.strike_off.frequency_rad_per_s)
+    return k
 
 
 def run(ctx: RunContext) -> dict:
@@ -41,12 +44,15 @@ def run(ctx: RunContext) -> dict:
     removed = int(np.count_nonzero(above))
     sim.remove(above)
     sim.set_wall(FUNNEL, retired())
-    sim.dt = ctx.numerics.strike_off.dt_s
+    stage = ctx.numerics.strike_off
+    sim.dt = stage.dt_s
+    tables = contact_tables(cfg, stage, ctx.numerics.core_stiffness_N_per_m, sim.particles)
     so, dep = cfg.protocol.strike_off, cfg.protocol.deposition
     clock = StageClock()
     while clock.time_s < so.stiffening_time_s + so.settle_max_time_s:
-        stiffen(ctx, clock.time_s / so.stiffening_time_s)
-        ctx.tick(clock, dep.sampling_interval_s)
+        k = stiffen(ctx, clock.time_s / so.stiffening_time_s)
+        advance_settling(ctx, clock, stage, tables._replace(core_stiffness=k),
+                         dep.sampling_interval_s)
         sample = base_sample(sim, clock.time_s, ctx.time_s)
         ctx.record(NAME, sample)
         if (clock.time_s >= so.stiffening_time_s + so.settle_min_time_s
