@@ -173,16 +173,25 @@ def test_auto_compaction_step_comes_from_the_auto_core_stiffness():
 
 
 def test_the_quasi_static_stages_take_the_step_of_the_contacts_that_exist():
-    """The compaction (and the rest) carry the fraction of the contacts' stable step they take;
-    ``from_contacts: false`` keeps the worst-case step throughout. The yield cap's frequency is
-    that of the worst-case step's stiffest spring on its lightest pair, whichever is used."""
+    """Every stage carries the fraction of the contacts' stable step it takes (the pour and
+    the strike-off too, ``settling_from_contacts``); ``from_contacts: false`` keeps the
+    worst-case step throughout, ``settling_from_contacts: false`` in the pour and the
+    strike-off only. The yield cap's frequency is that of the worst-case step's stiffest
+    spring on its lightest pair, whichever is used."""
     cfg, pop, num = _numerics()
-    assert num.compaction.contact_safety == cfg.numerics.time_step.contacts_safety_factor
-    assert num.compaction.worst_case_floor  # never shorter than the worst case, by default
-    assert num.settling.contact_safety is None and num.strike_off.contact_safety is None
+    safety = cfg.numerics.time_step.contacts_safety_factor
+    for stage in (num.settling, num.strike_off, num.compaction):
+        assert stage.contact_safety == safety
+        assert stage.worst_case_floor  # never shorter than the worst case, by default
     _, _, worst = _numerics(changes={"numerics": {"time_step": {"from_contacts": False}}})
     assert worst.compaction.contact_safety is None
+    assert worst.settling.contact_safety is None and worst.strike_off.contact_safety is None
     assert worst.compaction.dt_s == num.compaction.dt_s
+    _, _, settle = _numerics(changes={"numerics": {"time_step": {"settling_from_contacts":
+                                                                 False}}})
+    assert settle.settling.contact_safety is None and settle.strike_off.contact_safety is None
+    assert settle.compaction.contact_safety == safety
+    assert settle.settling.dt_s == num.settling.dt_s
     c = num.compaction
     m_eff = 0.5 * min(k.particle_mass_kg for k in pop.classes) * c.mass_scaling  # one size
     k_stiff = m_eff * c.frequency_rad_per_s**2

@@ -31,8 +31,8 @@ The settling stages (``advance_settling``) cannot look a whole sample ahead: par
 up to 2 m/s, and three 0.01 s samples of closing at that speed would reach core contact for
 every listed pair. They choose the step again after about ``SETTLING_CHUNK_STEPS`` steps, the
 horizon three chunks (the stable step counts what may close within three chunks' spans), and
-let it grow by at most ``SETTLING_GROWTH`` from one chunk's step (or the worst case) to the next,
-so that a chunk holds about ``SETTLING_CHUNK_STEPS`` steps.
+let it grow by at most ``SETTLING_GROWTH`` from one chunk's chosen step to the next, so that a
+chunk holds about ``SETTLING_CHUNK_STEPS`` steps.
 
 Without ``contact_safety``, ``StageNumerics.dt_s`` (the worst-case bound) throughout.
 """
