@@ -196,12 +196,16 @@ def test_sigterm_during_the_first_compile_ends_the_run_within_seconds(tmp_path):
     30 s, and the one line says why."""
     tag = uuid.uuid4().hex
     out = tmp_path / "out"
-    env = {**_environment(tag), "NUMBA_CACHE_DIR": str(tmp_path / "cold_cache")}
+    cache = tmp_path / "cold_cache"
+    env = {**_environment(tag), "NUMBA_CACHE_DIR": str(cache)}
     proc = subprocess.Popen([sys.executable, "-m", "pcdem_cli", "run", _yaml(tmp_path, SMALL),
                              "--out", str(out), "--seeds", "1", "--quiet"], cwd=ROOT, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     _wait_for(lambda: [out / "specimens" / "seed_1" / "run.h5"])
-    time.sleep(1.0)  # compiling: a cold compile takes far longer than this
+    # the pour first compiles the step of its contacts (seconds) and passes a safe point; the
+    # engine's compile (a minute or more, cold) starts once that is cached
+    _wait_for(lambda: sorted(cache.glob("**/contact_step.wall_rates*.nbi")) or [cache / "none"])
+    time.sleep(1.0)  # compiling the engine: a cold compile takes far longer than this
     proc.send_signal(signal.SIGTERM)
     sent = time.monotonic()
     _, stderr = proc.communicate(timeout=60)
