@@ -7,10 +7,10 @@ Deposits and strikes off each seed of each CONFIG (default configs/G022.yaml) tw
 process, alternating, with ``numerics.time_step.settling_from_contacts`` on (the default) and
 off: the steps and wall time of the two stages, the specimen's mass and initial porosity. Prints
 a Markdown table per config and the medians of the paired ratios (off / on) of steps and wall
-time per simulated second (the bed settles in its own time, which the step changes). ``--effect`` switches an effect on with a value (the diagnosis's stiff wall-shear trial:
-``--effect wall_adhesion.shear_base_N_per_m3=3.16e11``).
-The first variant run pays the cold compile if the cache is cold: run it once before timing.
-"""
+time per simulated second (the bed settles in its own time, which the step changes).
+``--effect`` switches an effect on with a value (the diagnosis's stiff wall-shear trial:
+``--effect wall_adhesion.shear_base_N_per_m3=3.16e11``). The first variant run pays the cold
+compile if the cache is cold: run it once before timing (docs/run.md, "The settling step")."""
 
 import argparse
 import statistics

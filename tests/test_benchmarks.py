@@ -48,6 +48,7 @@ def test_a_cited_benchmark_imports_and_has_its_main(name, monkeypatch):
 SMALL = {
     "yield_trace": ([], 300),
     "bridge_film_shape": ([], 300),
+    "settling_step": ([], 300),
     "threading_layers": (["--rounds", "2"], 300),
     "thread_scaling": (["--steps", "20", "--rounds", "1"], 600),
 }

@@ -58,10 +58,10 @@ def _settle(ctx, clock, progress, tables, k, n_lifts) -> tuple[bool, dict]:
     dep = ctx.cfg.protocol.deposition
     start = clock.time_s
     while True:
-        steps, before = clock.steps, clock.time_s
-        advance_settling(ctx, clock, ctx.numerics.settling, tables, dep.sampling_interval_s)
+        dt = advance_settling(ctx, clock, ctx.numerics.settling, tables,
+                              dep.sampling_interval_s)
         sample = base_sample(ctx.sim, clock.time_s, ctx.time_s)
-        sample["dt_s"] = (clock.time_s - before) / (clock.steps - steps)  # the sample's mean
+        sample["dt_s"] = dt  # the sample's mean step
         ctx.record(NAME, sample)
         elapsed = clock.time_s - start
         settled = elapsed >= dep.min_time_s and sample["kinetic_ratio"] < dep.settled_kinetic_ratio

@@ -135,16 +135,17 @@ def quasi_static_step(sim, stage: StageNumerics, tables, interval_s: float) -> f
     return interval_s / math.ceil(interval_s / contact_step(sim, stage, tables, interval_s))
 
 
-def advance_settling(ctx, clock, stage: StageNumerics, tables, interval_s: float) -> None:
+def advance_settling(ctx, clock, stage: StageNumerics, tables, interval_s: float) -> float:
     """Run ``interval_s`` of a settling stage (the pour, the strike-off) on ``ctx``'s clock:
     from the contacts when the stage says so, in chunks of about ``SETTLING_CHUNK_STEPS`` steps,
     each chunk's step chosen before it over a horizon of ``CLOSING_MARGIN`` chunks (module
-    docstring); else at the stage's worst-case step."""
+    docstring); else at the stage's worst-case step. Returns the interval's mean step (s)."""
+    steps, start = clock.steps, clock.time_s
     if stage.contact_safety is None:
         ctx.tick(clock, interval_s)
-        return
+        return (clock.time_s - start) / (clock.steps - steps)
     sim = ctx.sim
-    end = clock.time_s + interval_s
+    end = start + interval_s
     while clock.time_s < end - 1e-3 * stage.dt_s:
         # grown from the last chunk's choice, not from the step that ended the last interval
         longest = SETTLING_GROWTH * (clock.chosen_step_s or sim.dt)
@@ -152,3 +153,4 @@ def advance_settling(ctx, clock, stage: StageNumerics, tables, interval_s: float
         clock.chosen_step_s = min(contact_step(sim, stage, tables, span), longest)
         sim.dt = span / math.ceil(span / clock.chosen_step_s)
         ctx.tick(clock, span)
+    return (clock.time_s - start) / (clock.steps - steps)

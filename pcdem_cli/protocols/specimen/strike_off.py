@@ -51,11 +51,10 @@ def run(ctx: RunContext) -> dict:
     clock = StageClock()
     while clock.time_s < so.stiffening_time_s + so.settle_max_time_s:
         k = stiffen(ctx, clock.time_s / so.stiffening_time_s)
-        steps, before = clock.steps, clock.time_s
-        advance_settling(ctx, clock, stage, tables._replace(core_stiffness=k),
-                         dep.sampling_interval_s)
+        dt = advance_settling(ctx, clock, stage, tables._replace(core_stiffness=k),
+                              dep.sampling_interval_s)
         sample = base_sample(sim, clock.time_s, ctx.time_s)
-        sample["dt_s"] = (clock.time_s - before) / (clock.steps - steps)  # the sample's mean
+        sample["dt_s"] = dt  # the sample's mean step
         ctx.record(NAME, sample)
         if (clock.time_s >= so.stiffening_time_s + so.settle_min_time_s
                 and sample["kinetic_ratio"] < dep.settled_kinetic_ratio):
