@@ -16,8 +16,10 @@ from ...mix.population import build_population
 from .numerics import choose_numerics, mean_outer_diameter
 from .run import poured_population
 
-#: wall seconds per particle-step, one Numba thread on this class of machine (G0.22, Ca0.29)
-SECONDS_PER_PARTICLE_STEP = 1.0e-6
+#: wall seconds per particle-step, one Numba thread on this class of machine: the 26 specimens
+#: of the committed full run (docs/paper/, two workers of one thread each) took 0.71 µs in all,
+#: G0.22 0.58, Ca0.29 0.76 (Σ stage wall / Σ particle-steps of their summaries); 1.0 before
+SECONDS_PER_PARTICLE_STEP = 0.7e-6
 #: simulated time the poured bed takes to settle (s, G0.22 and Ca0.29: 0.62, 0.73)
 DEPOSITION_S = 0.7
 #: settling after the cores stiffened (s; G0.22 and Ca0.29: 0.19, 0.30 after 0.1 s stiffening)

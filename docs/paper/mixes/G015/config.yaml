@@ -91,6 +91,7 @@ numerics:
     safety_factor: 0.2
     fixed_s: null
     from_contacts: true
+    settling_from_contacts: true
     contacts_safety_factor: 0.5
     worst_case_floor: true
   mass_scaling:
