@@ -54,7 +54,8 @@ longer than the travel guard allows and, by default, never shorter than the wors
 (``step.quasi_static_step``). The deposition and the strike-off do the same
 (``time_step.settling_from_contacts``) in chunks of about 20 steps (``step.advance_settling``):
 particles fall at up to 2 m/s onto the bed, so a horizon of three 0.01 s samples would reach
-core contact everywhere, and one of three chunks reaches only the contacts about to form.
+core contact everywhere, while a horizon of three chunks reaches only the contacts about to
+form.
 """
 
 import dataclasses
