@@ -16,7 +16,9 @@
    the specimen scatter as the noise, held-out gap, a gap to explain), or none.
 5. Forward selection: with an effect named, the model with it on is the new reference (its fit
    and held-out curves are already simulated) and the remaining candidates are tried on what
-   is left, until none passes.
+   is left, until none passes, or until what is named leaves the held-out gap within the
+   third rule's floor (``_nothing_left``: no candidate of a further round could pass it, so
+   that round is not run).
 
 Every trial costs whole specimens, so this is the expensive diagnosis: 2 × seeds for the
 model, then per round candidates × (TRIALS + 3) × seeds specimens at most, in worker
@@ -38,6 +40,7 @@ from ..io.compaction_csv import MeasuredSpecimen
 from ..measure.press_curve import StressStrain
 from ..protocols.specimen.curves import specimen_curves
 from . import compaction_map as cmap
+from . import select
 from .candidates import Candidate, specimen_candidates
 from .compaction_trials import CostModel, Progress, TrialStore, check_plan, plan_of
 from .select import decide, named_step
@@ -71,6 +74,8 @@ class CompactionDiagnosis:
     rounds: list[list[dict]] = field(default_factory=list)
     #: the estimate made before it started beside the measured time (``compaction_trials``)
     cost: dict = field(default_factory=dict)
+    #: why the forward selection stopped before a round ran ("" when a round's decisions did)
+    stopped: str = ""
 
     @property
     def named_effect(self) -> str | None:
@@ -252,8 +257,12 @@ def diagnose_compaction(cfg: MixConfig, measured: list[MeasuredSpecimen], seeds:
     rows_map = cmap.disagreement_map(ref.fit, cfg.name)
     curves = {None: {"fit": base_curves[:seeds], "heldout": base_curves[seeds:]}}
     rounds, steps = [], []
+    stopped = ""
     while left:
         if rounds:
+            stopped = _nothing_left(ref.heldout)
+            if stopped:
+                break
             tracker.plan(round_plan(store.cost, ref.cfg, left, seeds, trials))
         rows, found = _round(ref, left, sim, seeds_fit, seeds_held, meas_fit, meas_held, grid,
                              trials)
@@ -282,7 +291,21 @@ def diagnose_compaction(cfg: MixConfig, measured: list[MeasuredSpecimen], seeds:
     return CompactionDiagnosis(cfg.name, fit_m, held_m, seeds_fit, seeds_held, grid,
                                stated_error, base.fit, base.heldout,
                                rounds[0] if rounds else [], cmap.describe(rows_map), rows_map,
-                               steps, curves, sim.failures, sim.count, rounds, account)
+                               steps, curves, sim.failures, sim.count, rounds, account,
+                               stopped)
+
+
+def _nothing_left(heldout: cmap.Residual) -> str:
+    """Why no later round can name anything, or "": the decision's third rule asks the current
+    model's held-out gap to exceed MIN_GAP_OVER_NOISE × the noise, so once the named effects
+    bring it within that, every candidate of a further round is rejected whatever its trials
+    give, and the round's specimens would be spent for a known answer."""
+    limit = select.MIN_GAP_OVER_NOISE * heldout.noise_level
+    if heldout.gap > limit:
+        return ""
+    return (f"what is named leaves a held-out gap of {heldout.gap:.3f}, within "
+            f"{select.MIN_GAP_OVER_NOISE:g} × the noise ({heldout.noise_level:.3f}): no further "
+            "round can name an effect, none was run")
 
 
 def _estimate(cfg, left, seeds_fit, seeds_held, trials, workers, store, say):

@@ -62,6 +62,7 @@ def summary(d: CompactionDiagnosis, config_path: str, measured_label: str) -> di
                    for rows in d.rounds],
         "gap_before": d.gap_before,
         "gap_after": d.gap_after,
+        "stopped": d.stopped,
         "simulated_specimens": d.simulated_specimens,
         "cost": d.cost,
         "failures": d.failures,
@@ -170,8 +171,8 @@ def report(d: CompactionDiagnosis, config_path: str, measured_label: str) -> str
                      f" → {step['gap_heldout_after']:.3f}, Δ score {step['delta_bic']:.1f}. "
                      f"Still missed after it: {left}.")
     last = d.rounds[-1] if d.rounds else []
-    why = ("; ".join(f"{r['effect']}: {r['decision']}" for r in last) if last
-           else "no candidate left")
+    why = d.stopped or ("; ".join(f"{r['effect']}: {r['decision']}" for r in last) if last
+                        else "no candidate left")
     if d.named_effects:
         lines += ["", f"Stopped ({why}). Held-out gap {d.gap_before:.3f} → {d.gap_after:.3f} "
                   f"(noise {d.noise:.3f}). `diagnosed_config.yaml` extends the config with the "

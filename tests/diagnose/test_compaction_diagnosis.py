@@ -17,10 +17,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
-from pcdem_cli.diagnose.compaction import diagnose_compaction
+from pcdem_cli.diagnose import compaction_map, select
+from pcdem_cli.diagnose.compaction import _nothing_left, diagnose_compaction
 from pcdem_cli.diagnose.compaction_outputs import write_compaction_diagnosis
 from pcdem_cli.diagnose.compaction_trials import check_plan, plan_of
 from pcdem_cli.io.compaction_csv import MeasuredSpecimen, read_measured
@@ -119,11 +121,30 @@ def test_an_interrupted_diagnosis_rerun_ends_as_the_uninterrupted_one(small_cfg,
     assert _outcome(d) == _outcome(diagnosis)
 
 
+def _residual(gap, noise):
+    grid = np.array([0.0, 0.01])
+    return compaction_map.Residual(grid, np.full(2, gap), np.full(2, noise), np.zeros(2))
+
+
+def test_no_later_round_runs_once_the_named_effects_leave_nothing_to_explain():
+    """The third rule asks the current model's held-out gap to exceed the floor × the noise:
+    at or under it no candidate of a later round could be named, so none is run."""
+    floor = select.MIN_GAP_OVER_NOISE
+    assert _nothing_left(_residual(1.01 * floor * 0.1, 0.1)) == ""
+    why = _nothing_left(_residual(0.99 * floor * 0.1, 0.1))
+    assert "no further round" in why and f"{floor:g} × the noise (0.100)" in why
+
+
 @pytest.mark.slow
-def test_forward_selection_tries_the_others_on_what_is_left_and_stops(small_cfg, measured):
+def test_forward_selection_tries_the_others_on_what_is_left_and_stops(small_cfg, measured,
+                                                                      monkeypatch):
+    # the wall shear leaves the small case's held-out gap within the rule's floor, which
+    # ends the selection before round 2 (the test above); with no floor round 2 runs
+    monkeypatch.setattr(select, "MIN_GAP_OVER_NOISE", 0.0)
     d = diagnose_compaction(small_cfg, measured[1], seeds=2, candidates=CANDIDATES, trials=3,
                             workers=2)
     assert [step["effect"] for step in d.named_effects] == ["wall_adhesion"]
+    assert d.stopped == ""
     assert len(d.rounds) == 2 and [r["effect"] for r in d.rounds[1]] == ["capillary"]
     assert d.rounds[1][0]["decision"].startswith("rejected")
     assert d.rounds[1][0]["gap_heldout_before"] == pytest.approx(d.gap_after)
