@@ -263,6 +263,9 @@ def diagnose_compaction(cfg: MixConfig, measured: list[MeasuredSpecimen], seeds:
             stopped = _nothing_left(ref.heldout)
             if stopped:
                 break
+            if progress:
+                progress(f"[diagnose] named {steps[-1]['effect']}; trying the {len(left)} "
+                         "others on what is left")
             tracker.plan(round_plan(store.cost, ref.cfg, left, seeds, trials))
         rows, found = _round(ref, left, sim, seeds_fit, seeds_held, meas_fit, meas_held, grid,
                              trials)
@@ -283,8 +286,6 @@ def diagnose_compaction(cfg: MixConfig, measured: list[MeasuredSpecimen], seeds:
         left = [c for c in left if c.effect != named]
         if max_effects is not None and len(steps) >= max_effects:
             break
-        if progress:
-            progress(f"[diagnose] named {named}; trying the {len(left)} others on what is left")
     account.update(measured_s=tracker.elapsed_s(), simulated_specimens=sim.count,
                    read_back_specimens=tracker.reused_n,
                    seconds_per_predicted_second=tracker.ratio)

@@ -18,7 +18,8 @@ def test_every_shipped_mix_validates(path):
 
 def test_the_per_area_paste_variants_take_the_films_in_their_own_units():
     """film_paste.yaml: K = 1000 on Table 2, no volume yield, the layers' Mohr-Coulomb shear."""
-    for name in ("G022_film.yaml", "Ca029_film.yaml", "Cb029_film.yaml"):
+    for name in ("G015_film.yaml", "G017_film.yaml", "G020_film.yaml", "G022_film.yaml",
+                 "Ca029_film.yaml", "Cb029_film.yaml"):
         contact = load_config(CONFIGS / "variants" / name).contact
         assert contact.scaling_K == 1000
         assert "paste_yield" not in contact.effects

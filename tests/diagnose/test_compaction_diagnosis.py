@@ -21,6 +21,7 @@ import numpy as np
 import pytest
 import yaml
 
+from pcdem_cli.config.loader import load_config
 from pcdem_cli.diagnose import compaction_map, select
 from pcdem_cli.diagnose.compaction import _nothing_left, diagnose_compaction
 from pcdem_cli.diagnose.compaction_outputs import write_compaction_diagnosis
@@ -28,7 +29,7 @@ from pcdem_cli.diagnose.compaction_trials import check_plan, plan_of
 from pcdem_cli.io.compaction_csv import MeasuredSpecimen, read_measured
 from pcdem_cli.synth.compaction_model import CompactionRecipe, make_compaction_data, write_processed
 from tests.conftest import CONFIGS
-from tests.protocols.conftest import SMALL, small_config
+from tests.protocols.conftest import SMALL, small_config, with_changes
 
 HIDDEN = {"wall_adhesion": {"shear_base_N_per_m3": 1.0e11}}
 CANDIDATES = ["wall_adhesion", "capillary"]
@@ -152,6 +153,21 @@ def test_forward_selection_tries_the_others_on_what_is_left_and_stops(small_cfg,
     # candidate rejected early stops there), the named one its refinement and held-out half
     assert 2 * 2 + 3 * 3 * 2 + (1 + 1) * 2 <= d.simulated_specimens \
         <= 2 * 2 + 3 * (3 + 2 + 1) * 2
+
+
+@pytest.mark.slow
+def test_the_per_area_paste_model_names_the_hidden_wall_shear_too(tmp_path):
+    """The case above on the paste in its own units (configs/models/film_paste.yaml): the
+    diagnosis still names the hidden effect on that model (measured: S = 4.2e10, held-out gap
+    0.573 -> 0.026; 20 specimens, 45 s on two cores)."""
+    cfg = with_changes(load_config(CONFIGS / "variants" / "G022_film.yaml"), SMALL)
+    _, specimens = _measured(cfg, tmp_path, HIDDEN, 8)
+    d = diagnose_compaction(cfg, specimens, seeds=2, candidates=CANDIDATES, trials=3,
+                            workers=2)
+    assert [step["effect"] for step in d.named_effects] == ["wall_adhesion"]
+    fitted = d.named_effects[0]["params"]["shear_base_N_per_m3"]
+    assert 1e10 < fitted < 1e12  # the hidden 1e11 within the trial grid's steps
+    assert d.gap_after < 0.2 * d.gap_before
 
 
 def test_the_files_of_the_diagnosis(diagnosis, tmp_path):
