@@ -177,7 +177,7 @@ def test_the_files_of_the_diagnosis(diagnosis, tmp_path):
     summary = json.loads((tmp_path / "diagnosis.json").read_text())
     assert summary["named_effect"] == "wall_adhesion"
     assert {"disagreements", "candidates", "gap_before", "gap_after", "named_effects",
-            "rounds"} <= set(summary)
+            "rounds", "stopped"} <= set(summary)
     assert [s["effect"] for s in summary["named_effects"]] == ["wall_adhesion"]
     assert set(summary["candidates"][0]) >= {"effect", "params", "gap_fit_before",
                                              "gap_fit_after", "gap_heldout_before",
