@@ -16,26 +16,18 @@ from pathlib import Path
 
 import numpy as np
 
+from pcdem_cli.measure.press_curve import StressStrain, strain_at_stress, stress_at_strain
 from pcdem_cli.paper.sections.glass import FIRST_STRETCH_STRAIN, RISE_MPA, SIMILAR_FACTOR
+from pcdem_cli.units import MPA
 
 
-def mean_curve(run: Path) -> tuple[np.ndarray, np.ndarray, int]:
-    """(strain, mean stress MPa, specimens) of a run folder."""
+def mean_curve(run: Path) -> tuple[StressStrain, int]:
+    """The mean curve of a run folder (stress in Pa, as the paper reads it) and its specimens."""
     with open(run / "curves.csv", newline="") as f:
         rows = [r for r in csv.DictReader(f) if r["mean_MPa"]]
     strain = np.array([float(r["strain"]) for r in rows])
-    return strain, np.array([float(r["mean_MPa"]) for r in rows]), int(rows[0]["specimens"])
-
-
-def rise(strain: np.ndarray, stress: np.ndarray) -> float | None:
-    """The first strain at which the mean curve reaches RISE_MPA (None: never)."""
-    above = np.flatnonzero(stress >= RISE_MPA)
-    if not above.size:
-        return None
-    k = int(above[0])
-    if k == 0:
-        return float(strain[0])
-    return float(np.interp(RISE_MPA, stress[k - 1:k + 1], strain[k - 1:k + 1]))
+    stress = np.array([float(r["mean_MPa"]) for r in rows]) * MPA
+    return StressStrain(strain, stress, "mean"), int(rows[0]["specimens"])
 
 
 def main(runs: list[Path]) -> None:
@@ -44,9 +36,9 @@ def main(runs: list[Path]) -> None:
     print("|---|---|---|---|")
     first, rises = [], []
     for run in runs:
-        strain, stress, n = mean_curve(run)
-        first.append(float(np.interp(FIRST_STRETCH_STRAIN, strain, stress)))
-        rises.append(rise(strain, stress))
+        curve, n = mean_curve(run)
+        first.append(stress_at_strain(curve, FIRST_STRETCH_STRAIN) / MPA)
+        rises.append(strain_at_stress(curve, RISE_MPA * MPA))
         shown = "not reached" if rises[-1] is None else f"{rises[-1]:.3f}"
         print(f"| {run} | {n} | {first[-1]:.3f} | {shown} |")
     spread = max(first) / min(first)

@@ -204,7 +204,9 @@ def test_sigterm_during_the_first_compile_ends_the_run_within_seconds(tmp_path):
     _wait_for(lambda: [out / "specimens" / "seed_1" / "run.h5"])
     # the pour first compiles the step of its contacts (seconds) and passes a safe point; the
     # engine's compile (a minute or more, cold) starts once that is cached
-    _wait_for(lambda: sorted(cache.glob("**/contact_step.wall_rates*.nbi")) or [cache / "none"])
+    # (a path that never exists keeps _wait_for waiting while none is cached)
+    _wait_for(lambda: sorted(cache.glob("**/contact_step.wall_rates*.nbi"))
+              or [cache / "not compiled yet"])
     time.sleep(1.0)  # compiling the engine: a cold compile takes far longer than this
     proc.send_signal(signal.SIGTERM)
     sent = time.monotonic()

@@ -301,8 +301,7 @@ def _nothing_left(heldout: cmap.Residual) -> str:
     model's held-out gap to exceed MIN_GAP_OVER_NOISE × the noise, so once the named effects
     bring it within that, every candidate of a further round is rejected whatever its trials
     give, and the round's specimens would be spent for a known answer."""
-    limit = select.MIN_GAP_OVER_NOISE * heldout.noise_level
-    if heldout.gap > limit:
+    if select.gap_to_explain(heldout.gap, heldout.noise_level):
         return ""
     return (f"what is named leaves a held-out gap of {heldout.gap:.3f}, within "
             f"{select.MIN_GAP_OVER_NOISE:g} × the noise ({heldout.noise_level:.3f}): no further "

@@ -178,8 +178,8 @@ def report(d: CompactionDiagnosis, config_path: str, measured_label: str) -> str
                   f"(noise {d.noise:.3f}). `diagnosed_config.yaml` extends the config with the "
                   "effects on."]
     else:
-        lines.append(("No candidate explains the gap" if d.gap_before >
-                      select.MIN_GAP_OVER_NOISE * d.noise else
+        lines.append(("No candidate explains the gap"
+                      if select.gap_to_explain(d.gap_before, d.noise) else
                       "The model fits within the noise: no effect is needed")
                      + f" (held-out gap {d.gap_before:.3f}, noise {d.noise:.3f}).")
     if d.cost:

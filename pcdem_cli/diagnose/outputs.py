@@ -233,8 +233,8 @@ def sequence_lines(d: Diagnosis) -> list[str]:
            "no remaining candidate passes the held-out rule ("
            + "; ".join(f"{r['effect']}: {r['decision']}" for r in last) + ")")
     if not d.named_effects:
-        lines.append(("No candidate explains the gap" if d.gap_before >
-                      select.MIN_GAP_OVER_NOISE * d.noise else
+        lines.append(("No candidate explains the gap"
+                      if select.gap_to_explain(d.gap_before, d.noise) else
                       "The law alone fits within the noise: no effect is needed")
                      + f" (held-out gap {d.gap_before:.4f}, noise {d.noise:.4f}); {why}.")
         return lines

@@ -49,12 +49,17 @@ def bic(cost: float, n: int, k: int) -> float:
     return n * math.log(2.0 * cost / n) + k * math.log(n)
 
 
+def gap_to_explain(gap_heldout: float, noise: float) -> bool:
+    """The third rule: a held-out gap beyond ``MIN_GAP_OVER_NOISE`` × the noise."""
+    return gap_heldout > MIN_GAP_OVER_NOISE * noise
+
+
 def decide(rows: list[dict], base_bic: float, base_gap_heldout: float, noise: float):
     """Mark each candidate row with ``passes`` and ``decision``; return the named effect."""
     for row in rows:
         checks = {"bic": row["bic"] - base_bic < -MIN_BIC_DROP,
                   "heldout": row["gap_heldout_after"] <= MAX_HELDOUT_RATIO * base_gap_heldout,
-                  "gap_to_explain": base_gap_heldout > MIN_GAP_OVER_NOISE * noise}
+                  "gap_to_explain": gap_to_explain(base_gap_heldout, noise)}
         row["passes"] = all(checks.values())
         failed = [k for k, ok in checks.items() if not ok]
         row["decision"] = "passes" if row["passes"] else "rejected: " + ", ".join(

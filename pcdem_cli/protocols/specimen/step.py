@@ -143,9 +143,13 @@ def advance_settling(ctx, clock, stage: StageNumerics, tables, interval_s: float
     steps, start = clock.steps, clock.time_s
     if stage.contact_safety is None:
         ctx.tick(clock, interval_s)
-        return (clock.time_s - start) / (clock.steps - steps)
+    else:
+        _settle_by_contacts(ctx, clock, stage, tables, start + interval_s)
+    return (clock.time_s - start) / (clock.steps - steps)
+
+
+def _settle_by_contacts(ctx, clock, stage: StageNumerics, tables, end: float) -> None:
     sim = ctx.sim
-    end = start + interval_s
     while clock.time_s < end - 1e-3 * stage.dt_s:
         # grown from the last chunk's choice, not from the step that ended the last interval
         longest = SETTLING_GROWTH * (clock.chosen_step_s or sim.dt)
@@ -153,4 +157,3 @@ def advance_settling(ctx, clock, stage: StageNumerics, tables, interval_s: float
         clock.chosen_step_s = min(contact_step(sim, stage, tables, span), longest)
         sim.dt = span / math.ceil(span / clock.chosen_step_s)
         ctx.tick(clock, span)
-    return (clock.time_s - start) / (clock.steps - steps)
