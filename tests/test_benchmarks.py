@@ -47,6 +47,7 @@ def test_a_cited_benchmark_imports_and_has_its_main(name, monkeypatch):
 #: 61 s, each settling the pour benchmark's packing first), and CI's whole run has 45 minutes.
 SMALL = {
     "yield_trace": ([], 300),
+    "hertz_core": ([], 120),
     "bridge_film_shape": ([], 300),
     "settling_step": ([], 300),
     "threading_layers": (["--rounds", "2"], 300),
@@ -66,3 +67,17 @@ def test_a_cheap_benchmark_runs_at_a_small_size(name, tmp_path):
 
 def test_the_small_runs_are_of_cited_benchmarks():
     assert set(SMALL) <= set(cited())
+
+
+def test_the_hertz_overlap_inverts_hertz_s_force_law(monkeypatch):
+    """benchmarks/hertz_core.py's overlap against F = (4/3)·E*·√R*·δ^(3/2), equal spheres."""
+    monkeypatch.syspath_prepend(str(BENCHMARKS))
+    spec = importlib.util.spec_from_file_location("benchmark_hertz", BENCHMARKS / "hertz_core.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    modulus, poisson, radius = 50.0e9, 0.25, 3.5e-3
+    e_star = modulus / (2.0 * (1.0 - poisson**2))
+    for force in (1.0, 168.8, 1.0e4):
+        delta = module.hertz_overlap(force, radius, modulus, poisson)
+        assert 4.0 / 3.0 * e_star * (0.5 * radius) ** 0.5 * delta**1.5 == pytest.approx(
+            force, rel=1e-12)

@@ -16,6 +16,14 @@ def test_line_shows_stage_fraction_fields_rate_and_eta():
     assert line.endswith("ETA 0:30")  # 10 s for a quarter: 30 s to go
 
 
+def test_a_stage_that_may_end_sooner_marks_its_eta_an_upper_bound():
+    """The pour runs until the bed is at rest, at most its longest time: its ETA is a bound."""
+    p = Progress("deposition", stream=io.StringIO())
+    line = p.line(0.1, steps=1000, now=p.start + 10.0, fields={}, at_most=True)
+    assert line.endswith("ETA ≤ 1:30")
+    assert p.line(0.1, steps=1000, now=p.start + 10.0, fields={}).endswith("ETA 1:30")
+
+
 def test_updates_are_throttled_but_the_last_one_always_shows():
     out = io.StringIO()
     p = Progress("deposition", stream=out, interval_s=3600.0)

@@ -94,6 +94,13 @@ class CoreStiffnessConfig(StrictModel):
         lt=0.2,
         description="auto: core overlap at the largest force ≤ this × diameter",
     )
+    settling_overlap_fraction: float | None = Field(
+        None,
+        gt=0.0,
+        lt=0.2,
+        description="auto: the same bound for the settling stages (pour, strike-off) under "
+        "their far smaller forces; default: max_core_overlap_fraction",
+    )
 
     @model_validator(mode="after")
     def _fixed_needs_value(self):

@@ -118,6 +118,19 @@ def test_settling_core_stiffness_holds_at_least_the_poured_column():
         1.0 - 1e-12)
 
 
+def test_stiffer_cores_in_the_press_alone_leave_the_settling_stages_as_they_were():
+    """settling_overlap_fraction keeps the pour's cores while the compaction's stiffen."""
+    _, _, shipped = _numerics("Ca029")
+    stiff = {"numerics": {"core_stiffness": {"max_core_overlap_fraction": 0.003}}}
+    _, _, both = _numerics("Ca029", changes=stiff)
+    stiff["numerics"]["core_stiffness"]["settling_overlap_fraction"] = 0.01
+    _, _, press = _numerics("Ca029", changes=stiff)
+    assert press.core_stiffness_N_per_m == pytest.approx(shipped.core_stiffness_N_per_m / 0.3,
+                                                         rel=1e-12)
+    assert press.core_stiffness_settling_N_per_m == shipped.core_stiffness_settling_N_per_m
+    assert both.core_stiffness_settling_N_per_m > shipped.core_stiffness_settling_N_per_m
+
+
 def test_auto_mass_scaling_puts_the_inertial_number_at_its_limit():
     cfg, pop, num = _numerics()
     limit = cfg.numerics.mass_scaling.max_inertial_number

@@ -150,7 +150,8 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
             done = travel_done(z_start - z, preload_displacement, z_start, height, comp)
             done = max(done, load / comp.stop_load_N)
             progress.update(1.0 if stop_reason else min(done, 0.999), clock.steps,
-                            t_s=clock.time_s, strain=strain, stress_MPa=stress * MPA_PER_PA)
+                            at_most=True, t_s=clock.time_s, strain=strain,
+                            stress_MPa=stress * MPA_PER_PA)
     if progress is not None:
         progress.done()
     ctx.snapshot(name)

@@ -67,7 +67,7 @@ def _settle(ctx, clock, progress, tables, k, n_lifts) -> tuple[bool, dict]:
         settled = elapsed >= dep.min_time_s and sample["kinetic_ratio"] < dep.settled_kinetic_ratio
         if progress is not None:
             done = (k + (1.0 if settled else elapsed / dep.max_time_s)) / n_lifts
-            progress.update(done, clock.steps, t_s=clock.time_s,
+            progress.update(done, clock.steps, at_most=True, t_s=clock.time_s,
                             kinetic_ratio=sample["kinetic_ratio"])
         if settled or elapsed >= dep.max_time_s:
             return settled, sample

@@ -11,7 +11,8 @@ stop load, F ≈ σ_stop·d̄² (a packing of volume fraction φ and coordinatio
 σ·π·d̄²/(φ·Z) ≈ σ·d̄²; force chains carry about twice that). The same stiffness holds through the
 compaction. While the bed settles (deposition, strike-off) the forces are far smaller, and the
 core only has to stop what the paste layer does not: the core stiffness of the settling stages
-keeps the core overlap below the same fraction under (a) the weight of the poured column,
+keeps the core overlap below the same fraction (or ``settling_overlap_fraction``, where stiffer
+cores are wanted in the press alone) under (a) the weight of the poured column,
 F = 2·σ_col·d̄² with σ_col = ρ·φ_loose·g·h_fill, and (b) the impact of a particle of each class
 falling from the top of the pour onto the bed (whose top is at the fill height), less the
 energy its paste layer stores at full paste overlap, ∫ K·B_k,mn·V_u(u)·u du (the Maxwell
@@ -197,7 +198,8 @@ def inertia_factors(factor: float, reference_diameter_m: float | None, outer_dia
 def settling_core_stiffness(cfg: MixConfig, pop: Population, d_mean: float,
                             fall_height_m: float) -> float:
     """Core stiffness for the settling stages (module docstring: column weight and impact)."""
-    fraction = cfg.numerics.core_stiffness.max_core_overlap_fraction
+    cores = cfg.numerics.core_stiffness
+    fraction = cores.settling_overlap_fraction or cores.max_core_overlap_fraction
     dep = cfg.protocol.deposition
     column = (pop.coated_density * dep.loose_packing_fraction * GRAVITY
               * (cfg.geometry.mould.height_m + dep.fill_height_above_mould_m))
