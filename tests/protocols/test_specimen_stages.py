@@ -14,6 +14,7 @@ import pytest
 
 from pcdem_cli.engine import walls
 from pcdem_cli.protocols.specimen import compaction, deposition, observe, rest, strike_off
+from pcdem_cli.protocols.specimen.observe import GRAVITY
 from pcdem_cli.protocols.specimen.run import prepare
 from pcdem_cli.protocols.specimen.scene import BOTTOM, FUNNEL, MOULD, PLATE, initial_walls
 from pcdem_cli.protocols.specimen.stage import RunContext, StageClock, advance
@@ -322,6 +323,23 @@ def test_plate_starts_on_the_bed_and_stress_is_load_over_the_mould_section(stage
     area = math.pi * (0.5e-3 * staged.cfg.geometry.mould.diameter_mm) ** 2
     np.testing.assert_allclose(series["stress_Pa"], series["load_N"] / area, rtol=1e-12)
     assert series["porosity"][-1] < series["porosity"][0]  # the plate compacts the bed
+
+
+def test_the_plate_s_load_and_the_weight_are_carried_by_the_base_and_the_mould_wall(staged):
+    """Quasi-static: plate load + weight = base load + the wall's vertical drag, sample by
+    sample after the pre-load (the forces are summed contact by contact in the engine)."""
+    series = staged.record.arrays(compaction.NAME)
+    weight = float(staged.struck["mass_gravity"].sum()) * GRAVITY
+    start = _preload_index(staged.cfg, series)
+    pressed = series["load_N"][start:] + weight
+    carried = series["base_load_N"][start:] + series["wall_drag_N"][start:]
+    # each sample is an instant of a few dozen particles (their accelerations are not zero):
+    # within a fifth sample by sample, within 2 % over the press
+    np.testing.assert_allclose(carried, pressed, rtol=0.2)
+    assert carried.sum() == pytest.approx(pressed.sum(), rel=0.02)
+    drag = series["wall_drag_N"][start:]
+    assert drag.sum() > 0.0  # the wall holds part of the bed up (here about 1 %)
+    assert np.all(series["base_load_N"][start:] > 0.0)
 
 
 # --- the automatic core stiffness between strike-off and compaction ------------------------

@@ -9,6 +9,9 @@ but the rate-dependent paste keeps the approach's trace). Every
 ``sampling_interval_s`` (0.2 s, the press's acquisition) the plate's load and position are
 recorded with the state of the bed. Displacement is counted from the mould top (the struck-off
 specimen height H = 200 mm), as the press's transducer would after zeroing on the specimen.
+The base's load and the mould wall's vertical drag are recorded beside the plate's: at rest the
+plate's load and the bed's weight are carried by the two, so the drag says how much of what the
+press measures the mould's wall takes (Janssen's share; the lab's press measures it too).
 
 Stops: the load reaches ``stop_load_kN``; or the displacement after the pre-load reaches
 ``stop_displacement_mm`` (the strain axis ends at stop/H); or, as a guard, the plate gets
@@ -26,11 +29,11 @@ import math
 import numpy as np
 
 from ...engine.numerics import CORE_STIFFNESS_FIELD, SAFETY_FIELD, EngineHealthError
-from ...engine.walls import ORIGIN, VELOCITY
+from ...engine.walls import ORIGIN, RECORD, VELOCITY
 from ...units import MPA_PER_PA
 from . import observe
 from .numerics import mean_outer_diameter
-from .scene import COMPACTION_SKIN_FRACTION, PLATE, plate, set_inertia_scaling, skin
+from .scene import BOTTOM, COMPACTION_SKIN_FRACTION, MOULD, PLATE, plate, set_inertia_scaling, skin
 from .stage import RunContext, StageClock, base_sample
 from .step import compaction_tables, quasi_static_step, stage_params
 
@@ -94,6 +97,7 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
     area = math.pi * cfg.geometry.mould.radius_m**2
     z_start = observe.bed_height(sim)
     sim.set_wall(PLATE, plate(cfg, z_start, comp.approach_speed_m_per_s))
+    sim.walls[BOTTOM, RECORD] = sim.walls[MOULD, RECORD] = 1.0  # their reactions, summed only
     floor = 2.0 * float(sim.particles.outer_radius.max())
     d_mean, rho = mean_outer_diameter(pop), pop.coated_density
 
@@ -128,6 +132,8 @@ def run(ctx: RunContext, pop, name: str = NAME) -> dict:
             "plate_z_m": z,
             "displacement_m": displacement,
             "load_N": load,
+            "base_load_N": -float(sim.reaction[BOTTOM, 2]),
+            "wall_drag_N": -float(sim.reaction[MOULD, 2]),
             "stress_Pa": stress,
             "strain": strain,
             "porosity": observe.porosity_below(sim, cfg.geometry.mould.radius_m, z),
