@@ -25,7 +25,7 @@ COMMON = ("time_s", "stage_time_s", "kinetic_energy_J", "kinetic_ratio", "bed_he
           "n_particles", "contacts_paste", "contacts_core", "contacts_wall",
           "coordination_number")
 PRESS = ("load_N", "stress_Pa", "strain", "porosity", "porosity_discounted", "plate_z_m",
-         "displacement_m", "inertial_number", "kinetic_to_work")
+         "displacement_m", "inertial_number", "kinetic_to_work", "base_load_N", "wall_drag_N")
 
 # --- the simulated curve: pre-load, filter, stops ------------------------------------------
 
