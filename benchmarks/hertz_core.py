@@ -11,9 +11,10 @@ spring at the Hertz secant F/δ would be given. Also the modulus at which the He
 the shipped 1 %: δ ∝ E*^(−2/3), so E_1% = E·(δ/d̄ / 0.01)^(3/2).
 
 Moduli (intact rock and glass; a range, not a measurement of the paper's aggregates):
-limestone E 9-80 GPa, ν 0.2-0.3 (the range of rock-mechanics tables, e.g. Goodman,
-Introduction to Rock Mechanics, 2nd ed., 1989, Table 6.1); 50 GPa and 0.25 below. Soda-lime
-glass E ≈ 70 GPa, ν ≈ 0.22. At equal stress F ∝ d̄², so the Hertz secant grows as d̄·σ^(1/3):
+limestone E 9-80 GPa, ν 0.2-0.3, the range engineering tables quote for intact limestone
+(not checked here against a primary source); 50 GPa and 0.25 below. Soda-lime glass
+E ≈ 70 GPa, ν ≈ 0.22. δ ∝ E^(−2/3), so over 9-80 GPa the limestone overlap spans 0.21-0.90 %
+of d̄, all below the shipped 1 %. At equal stress F ∝ d̄², so the Hertz secant grows as d̄·σ^(1/3):
 the automatic rule's stiffness ∝ d̄ has the scaling of elastic cores, one value for every mix
 (Table 3's k_n,inner) does not.
 """

@@ -17,21 +17,21 @@ import math
 import sys
 from pathlib import Path
 
-import h5py
 import numpy as np
 
-GRAVITY = 9.81
+from pcdem_cli.io.run_file import read_series
+from pcdem_cli.protocols.specimen.observe import GRAVITY
+
 STRAINS = (0.05, 0.10)
 
 
 def specimen_shares(folder: Path, mass_kg: float) -> list[float] | None:
     """Wall share at STRAINS and at the stop, and the largest residual after the pre-load."""
-    with h5py.File(folder / "run.h5", "r") as f:
-        series = f["compaction/series"]
-        if "wall_drag_N" not in series:
-            return None  # a run from before the wall was recorded
-        strain, load = series["strain"][:], series["load_N"][:]
-        base, drag = series["base_load_N"][:], series["wall_drag_N"][:]
+    series = read_series(folder / "run.h5", "compaction")
+    if "wall_drag_N" not in series:
+        return None  # a run from before the wall was recorded
+    strain, load = series["strain"], series["load_N"]
+    base, drag = series["base_load_N"], series["wall_drag_N"]
     pressed = load + mass_kg * GRAVITY
     after = strain > 0.0
     share = drag / pressed
