@@ -22,7 +22,7 @@ from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
 from pcdem_cli.synth.two_sphere_model import ModelRecipe, make_model_data
 from tests.diagnose.test_shyshko_diagnosis import HIDDEN
 
-MENISCI = (0.03, 0.065)  # γ cos θ (N/m) of the meniscus hidden in the independent reference
+MENISCI = (0.03, 0.05, 0.065)  # γ cos θ (N/m) of the meniscus hidden in the independent reference
 #: liquids of the independent reference other than its Bingham Carbopol: (label, recipe fields)
 LIQUIDS = (
     ("power law n = 0.45", {"flow_index": 0.45, "viscosity_Pa_s": 40.0, "yield_stress_Pa": 0.0}),
@@ -57,15 +57,16 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|")
     for label, case in cases.items():
         if args.only in label:
-            run_case(label, data_for(case, reference, args.seed), args.starts, args.workers,
-                     setup=setup)
+            run_case(label, data_for(case, reference, args.seed, setup), args.starts,
+                     args.workers, setup=setup)
 
 
-def data_for(case, reference, seed):
-    """pcdem's own law with the effects on, or the reference (with its recipe's fields)."""
+def data_for(case, reference, seed, setup=TwoSphereSetup()):
+    """pcdem's own law with the effects on, on the mapping the diagnosis uses (``setup``), or
+    the reference (with its recipe's fields)."""
     kind, value = case
     if kind == "model":
-        return make_model_data(ModelRecipe(effects=value, seed=seed), reference)
+        return make_model_data(ModelRecipe(effects=value, seed=seed), reference, setup)
     return make_reference(ReferenceRecipe(**value)) if value else reference
 
 

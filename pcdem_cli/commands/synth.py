@@ -38,6 +38,9 @@ def shyshko(
                                              "viscosity, Pa·s); default: Carbopol's 4.9"),
     yield_stress: float | None = typer.Option(None, "--yield-stress", min=0.0, help="--model "
                                               "squeeze_flow: τ_y (Pa); default: Carbopol's 42"),
+    layers: str = typer.Option("volume", "--layers", help="--model pcdem: where the spheres' "
+                               "paste layers end, as `pcdem diagnose shyshko --layers` (the "
+                               "data are the law on that mapping)"),
 ) -> None:
     """Two-sphere test (paper §5) data: CSV, recipe and plot.
 
@@ -45,6 +48,7 @@ def shyshko(
     ``--effect`` from pcdem's own law with chosen effects hidden in it (what the diagnosis is
     tested on), on the same separation histories."""
     from ..analysis.two_sphere_plot import plot_two_sphere
+    from ..calibrate.two_sphere_setup import TwoSphereSetup, two_sphere_layers
     from ..errors import UserError
     from ..io.two_sphere_csv import write_two_sphere
     from ..synth.shyshko_reference import ReferenceRecipe, make_reference
@@ -61,12 +65,17 @@ def shyshko(
     if liquid and (effect or model == "pcdem"):
         raise UserError("--flow-index, --consistency and --yield-stress are the squeeze-flow "
                         "model's; with --model pcdem use --effect herschel_bulkley.FIELD=VALUE")
+    setup = TwoSphereSetup(layers=two_sphere_layers(layers))
+    if setup.layers != "volume" and not (effect or model == "pcdem"):
+        raise UserError("--layers is pcdem's mapping of the test; the squeeze-flow model has "
+                        "none (use it with --model pcdem or --effect)")
     if effect or model == "pcdem":
         from ..synth.two_sphere_model import ModelRecipe, make_model_data, parse_effects
 
         recipe = ModelRecipe(effects=parse_effects(effect), noise_fraction=noise, seed=seed)
-        data = make_model_data(recipe, make_reference(ReferenceRecipe()))
-        meta = {"model": "pcdem", "recipe": recipe.describe(), "versions": versions()}
+        data = make_model_data(recipe, make_reference(ReferenceRecipe()), setup)
+        meta = {"model": "pcdem", "recipe": recipe.describe(), "setup": setup.describe(),
+                "versions": versions()}
         title = "pcdem model" + (f" + {', '.join(recipe.effects)}" if recipe.effects else "")
     else:
         reference = ReferenceRecipe(seed=seed, surface_tension_N_per_m=meniscus, **liquid)

@@ -117,8 +117,43 @@ def test_bad_effects_files_exit_2_with_one_line(monkeypatch, capsys, tmp_path, t
     (["diagnose", "shyshko", "--candidate", "glue"], "--candidate 'glue': allowed "),
     (["diagnose", "shyshko", "--layers", "half"], "--layers 'half': allowed volume, rupture"),
     (["calibrate", "shyshko", "--layers", "half"], "--layers 'half': allowed volume, rupture"),
+    (["synth", "shyshko", "--model", "pcdem", "--layers", "half"],
+     "--layers 'half': allowed volume, rupture"),
+    (["synth", "shyshko", "--layers", "rupture"], "--layers is pcdem's mapping of the test"),
 ])
 def test_user_mistakes_exit_2_with_one_line(monkeypatch, capsys, tmp_path, args, message):
     code, _, err = pcdem_main(monkeypatch, capsys, *args, "--out", tmp_path / "x")
     assert code == 2
     assert len(err) == 1 and message in err[0], err
+
+
+def test_pcdem_s_own_data_are_the_law_on_the_mapping_asked_for(tmp_path):
+    """``--layers rupture`` makes the data a diagnosis with ``--layers rupture`` fits: the law
+    and the effect on that mapping (its thicker layers and the films held to the bridge), not
+    the default one's."""
+    from pcdem_cli.calibrate.two_sphere_setup import TwoSphereSetup
+    from pcdem_cli.io.two_sphere_csv import read_two_sphere
+    from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
+    from pcdem_cli.synth.two_sphere_model import ModelRecipe, make_model_data
+
+    runner = CliRunner()
+    args = ["synth", "shyshko", "--effect", "film_yield=0.3", "--seed", "4", "--noise", "0"]
+    for layers in ("volume", "rupture"):
+        result = runner.invoke(cli.app, [*args, "--layers", layers, "--out",
+                                         str(tmp_path / layers)])
+        assert result.exit_code == 0, result.output
+    recipe = ModelRecipe(effects={"film_yield": {"yield_stress_Pa": 0.3}}, noise_fraction=0.0,
+                         seed=4)
+    histories = make_reference(ReferenceRecipe())
+    for layers in ("volume", "rupture"):
+        setup = TwoSphereSetup(layers=layers)
+        meta = json.loads((tmp_path / layers / "recipe.json").read_text())
+        assert meta["setup"]["layers"] == layers
+        written = read_two_sphere(tmp_path / layers / "shyshko_reference.csv")
+        expected = make_model_data(recipe, histories, setup)
+        for speed in expected.speeds():
+            assert written.curves[speed].force_N == pytest.approx(
+                expected.curves[speed].force_N, rel=1e-6, abs=1e-9), (layers, speed)
+    thin = read_two_sphere(tmp_path / "volume" / "shyshko_reference.csv").curves[200.0]
+    thick = read_two_sphere(tmp_path / "rupture" / "shyshko_reference.csv").curves[200.0]
+    assert abs(thick.force_N).max() > 1.05 * abs(thin.force_N).max()  # the mappings differ
