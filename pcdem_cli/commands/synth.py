@@ -56,20 +56,21 @@ def shyshko(
     check_output_dir(out, free_bytes=TABLES_FREE_BYTES)
     if model not in ("squeeze_flow", "pcdem"):
         raise UserError(f"--model {model!r}: allowed squeeze_flow, pcdem")
-    if meniscus > 0.0 and (effect or model == "pcdem"):
+    own_law = bool(effect) or model == "pcdem"
+    if meniscus > 0.0 and own_law:
         raise UserError("--meniscus is the squeeze-flow model's; with --model pcdem use "
                         "--effect capillary=GAMMA")
     liquid = {k: v for k, v in (("flow_index", flow_index), ("viscosity_Pa_s", consistency),
                                 ("yield_stress_Pa", yield_stress))
               if v is not None and not (k == "flow_index" and v == 1.0)}
-    if liquid and (effect or model == "pcdem"):
+    if liquid and own_law:
         raise UserError("--flow-index, --consistency and --yield-stress are the squeeze-flow "
                         "model's; with --model pcdem use --effect herschel_bulkley.FIELD=VALUE")
     setup = TwoSphereSetup(layers=two_sphere_layers(layers))
-    if setup.layers != "volume" and not (effect or model == "pcdem"):
+    if setup.layers != "volume" and not own_law:
         raise UserError("--layers is pcdem's mapping of the test; the squeeze-flow model has "
                         "none (use it with --model pcdem or --effect)")
-    if effect or model == "pcdem":
+    if own_law:
         from ..synth.two_sphere_model import ModelRecipe, make_model_data, parse_effects
 
         recipe = ModelRecipe(effects=parse_effects(effect), noise_fraction=noise, seed=seed)

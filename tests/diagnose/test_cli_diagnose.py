@@ -8,7 +8,11 @@ import yaml
 from typer.testing import CliRunner
 
 from pcdem_cli import cli
+from pcdem_cli.calibrate.two_sphere_setup import TwoSphereSetup
 from pcdem_cli.config.contact import ContactConfig
+from pcdem_cli.io.two_sphere_csv import read_two_sphere
+from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
+from pcdem_cli.synth.two_sphere_model import ModelRecipe, make_model_data
 from tests.conftest import pcdem_main
 
 KEYS = {"disagreements", "candidates", "named_effect", "named_effects", "gap_before",
@@ -131,29 +135,21 @@ def test_pcdem_s_own_data_are_the_law_on_the_mapping_asked_for(tmp_path):
     """``--layers rupture`` makes the data a diagnosis with ``--layers rupture`` fits: the law
     and the effect on that mapping (its thicker layers and the films held to the bridge), not
     the default one's."""
-    from pcdem_cli.calibrate.two_sphere_setup import TwoSphereSetup
-    from pcdem_cli.io.two_sphere_csv import read_two_sphere
-    from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
-    from pcdem_cli.synth.two_sphere_model import ModelRecipe, make_model_data
-
     runner = CliRunner()
     args = ["synth", "shyshko", "--effect", "film_yield=0.3", "--seed", "4", "--noise", "0"]
-    for layers in ("volume", "rupture"):
-        result = runner.invoke(cli.app, [*args, "--layers", layers, "--out",
-                                         str(tmp_path / layers)])
-        assert result.exit_code == 0, result.output
     recipe = ModelRecipe(effects={"film_yield": {"yield_stress_Pa": 0.3}}, noise_fraction=0.0,
                          seed=4)
     histories = make_reference(ReferenceRecipe())
+    written = {}
     for layers in ("volume", "rupture"):
-        setup = TwoSphereSetup(layers=layers)
-        meta = json.loads((tmp_path / layers / "recipe.json").read_text())
-        assert meta["setup"]["layers"] == layers
-        written = read_two_sphere(tmp_path / layers / "shyshko_reference.csv")
-        expected = make_model_data(recipe, histories, setup)
+        out = tmp_path / layers
+        result = runner.invoke(cli.app, [*args, "--layers", layers, "--out", str(out)])
+        assert result.exit_code == 0, result.output
+        assert json.loads((out / "recipe.json").read_text())["setup"]["layers"] == layers
+        written[layers] = read_two_sphere(out / "shyshko_reference.csv")
+        expected = make_model_data(recipe, histories, TwoSphereSetup(layers=layers))
         for speed in expected.speeds():
-            assert written.curves[speed].force_N == pytest.approx(
+            assert written[layers].curves[speed].force_N == pytest.approx(
                 expected.curves[speed].force_N, rel=1e-6, abs=1e-9), (layers, speed)
-    thin = read_two_sphere(tmp_path / "volume" / "shyshko_reference.csv").curves[200.0]
-    thick = read_two_sphere(tmp_path / "rupture" / "shyshko_reference.csv").curves[200.0]
-    assert abs(thick.force_N).max() > 1.05 * abs(thin.force_N).max()  # the mappings differ
+    thin, thick = (abs(written[m].curves[200.0].force_N).max() for m in ("volume", "rupture"))
+    assert thick > 1.05 * thin  # the mappings differ
