@@ -11,7 +11,7 @@ import numba
 import numpy as np
 
 from .. import interrupt, jit
-from ..laws import contact_force
+from ..laws import contact_force, specialised
 from . import neighbors
 from .forces import largest_overlap_fraction
 from .history import carry_over
@@ -52,6 +52,7 @@ class Simulation:
         self.law_name = law
         self.law = contact_force.law_id(law)
         self.params = np.ascontiguousarray(params, dtype=np.float64)
+        self.variant = specialised.variant(law, self.params)
         self.n_history = contact_force.history_width(law, self.params)
         self.dt = float(dt)
         self.skin = float(skin)
@@ -160,8 +161,9 @@ class Simulation:
 
     def _run_compiled(self, n_steps: int) -> tuple[int, bool]:
         half_skin2 = (0.5 * self.skin) ** 2
-        done, stale = run_steps(n_steps, self.dt, half_skin2, *self.kernel_arrays(), self.law,
-                                self.params, self.gravity, self.damping)
+        args = (n_steps, self.dt, half_skin2, *self.kernel_arrays(), self.variant, self.params,
+                self.gravity, self.damping)
+        done, stale = jit.call_with_constant(run_steps, args, at=6)
         self.step_count += done
         return done, stale
 
@@ -203,6 +205,7 @@ class Simulation:
         self.law_name = law
         self.law = contact_force.law_id(law)
         self.params = np.ascontiguousarray(params, dtype=np.float64)
+        self.variant = specialised.variant(law, self.params)
         self.n_history = contact_force.history_width(law, self.params)
         self.history = np.zeros((self.owner.size, self.n_history))
         self.wall_history = np.zeros((self.particles.n, len(self.wall_kinds), self.n_history))

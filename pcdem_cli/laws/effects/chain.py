@@ -12,12 +12,20 @@ over different effect sets cannot be cached reliably, and passing functions as a
 one specialisation per function object. A fixed chain compiles once, caches, and switching an
 effect on or off, or changing its values, only changes the packed float row (``registry.
 pack_effects``): no recompilation, and an off effect costs one load and one predictable branch.
+The general chain is what the single-contact driver and the two-sphere test use; the engine
+compiles ``chain_for`` its run's effects instead (below).
 
 The chain and every effect's ``apply`` are inlined into the caller (``contact_force``, itself
 inlined into the engine's loops), as the laws are: called as functions they cost 48 ns per
 contact on the struck-off Ca0.29 pair list even with every effect off, 0.37 ms of a 1.26 ms
 pair kernel; inlined, the same results bit for bit (docs/engine.md, "The specimen's step").
+
+``chain_for(mask)`` is the same chain specialised to the effects whose bits are set in
+``mask`` (bit k: slot k), with no slot for the others: what the engine's kernels inline
+(``laws.specialised``), so that a run compiles only the effects it uses.
 """
+
+from functools import cache
 
 from numba import njit
 
@@ -103,3 +111,42 @@ def apply_effects(c, f, params, hist):
         if params[p] != 0.0:
             f = _S11(c, f, params[p + 1 :], hist[h:])
     return f
+
+
+def mask_of(row) -> int:
+    """The bits of the effects switched on in a chain row (``registry.pack_effects``)."""
+    mask = 0
+    for k in range(N_EFFECTS):
+        if row[int(row[HEADER * k])] != 0.0:
+            mask |= 1 << k
+    return mask
+
+
+@njit(**INLINE)
+def _nothing(c, f, params, hist):
+    return f
+
+
+def _link(k: int, effect, rest):
+    """Effect slot k, then ``rest`` (the chain of the later enabled slots)."""
+
+    def link(c, f, params, hist):
+        p, h = _offsets(params, k)
+        return rest(c, effect(c, f, params[p + 1:], hist[h:]), params, hist)
+
+    return njit(**INLINE)(link)
+
+
+@cache
+def chain_for(mask: int):
+    """An inlinable ``apply_effects`` for the effects of ``mask`` alone, in chain order: the
+    same terms in the same order as ``apply_effects`` with the others off (no flag is read;
+    the mask says which are on)."""
+    if mask >> N_EFFECTS:
+        raise ValueError(f"effect mask {mask} has bits beyond the {N_EFFECTS} compiled effects")
+    slots = (_S0, _S1, _S2, _S3, _S4, _S5, _S6, _S7, _S8, _S9, _S10, _S11)
+    chain = _nothing
+    for k in reversed(range(N_EFFECTS)):
+        if mask >> k & 1:
+            chain = _link(k, slots[k], chain)
+    return chain
