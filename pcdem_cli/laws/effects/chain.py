@@ -122,31 +122,54 @@ def mask_of(row) -> int:
     return mask
 
 
-@njit(**INLINE)
-def _nothing(c, f, params, hist):
-    return f
-
-
-def _link(k: int, effect, rest):
-    """Effect slot k, then ``rest`` (the chain of the later enabled slots)."""
-
-    def link(c, f, params, hist):
-        p, h = _offsets(params, k)
-        return rest(c, effect(c, f, params[p + 1:], hist[h:]), params, hist)
-
-    return njit(**INLINE)(link)
-
-
 @cache
 def chain_for(mask: int):
     """An inlinable ``apply_effects`` for the effects of ``mask`` alone, in chain order: the
-    same terms in the same order as ``apply_effects`` with the others off (no flag is read;
-    the mask says which are on)."""
+    same terms in the same order as ``apply_effects`` with the others off. Each slot's switch
+    is a constant of the closure, so Numba prunes the slots that are off before it inlines
+    anything (as it prunes the unused slots above); no flag is read at run time."""
     if mask >> N_EFFECTS:
         raise ValueError(f"effect mask {mask} has bits beyond the {N_EFFECTS} compiled effects")
-    slots = (_S0, _S1, _S2, _S3, _S4, _S5, _S6, _S7, _S8, _S9, _S10, _S11)
-    chain = _nothing
-    for k in reversed(range(N_EFFECTS)):
-        if mask >> k & 1:
-            chain = _link(k, slots[k], chain)
-    return chain
+    on0, on1, on2, on3, on4, on5, on6, on7, on8, on9, on10, on11 = (
+        bool(mask >> k & 1) for k in range(MAX_EFFECTS))
+
+    def apply_enabled(c, f, params, hist):
+        if on0:
+            p, h = _offsets(params, 0)
+            f = _S0(c, f, params[p + 1 :], hist[h:])
+        if on1:
+            p, h = _offsets(params, 1)
+            f = _S1(c, f, params[p + 1 :], hist[h:])
+        if on2:
+            p, h = _offsets(params, 2)
+            f = _S2(c, f, params[p + 1 :], hist[h:])
+        if on3:
+            p, h = _offsets(params, 3)
+            f = _S3(c, f, params[p + 1 :], hist[h:])
+        if on4:
+            p, h = _offsets(params, 4)
+            f = _S4(c, f, params[p + 1 :], hist[h:])
+        if on5:
+            p, h = _offsets(params, 5)
+            f = _S5(c, f, params[p + 1 :], hist[h:])
+        if on6:
+            p, h = _offsets(params, 6)
+            f = _S6(c, f, params[p + 1 :], hist[h:])
+        if on7:
+            p, h = _offsets(params, 7)
+            f = _S7(c, f, params[p + 1 :], hist[h:])
+        if on8:
+            p, h = _offsets(params, 8)
+            f = _S8(c, f, params[p + 1 :], hist[h:])
+        if on9:
+            p, h = _offsets(params, 9)
+            f = _S9(c, f, params[p + 1 :], hist[h:])
+        if on10:
+            p, h = _offsets(params, 10)
+            f = _S10(c, f, params[p + 1 :], hist[h:])
+        if on11:
+            p, h = _offsets(params, 11)
+            f = _S11(c, f, params[p + 1 :], hist[h:])
+        return f
+
+    return njit(**INLINE)(apply_enabled)
