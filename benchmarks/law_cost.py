@@ -18,7 +18,7 @@ import numpy as np
 from pcdem_cli.config.contact import ContactConfig
 from pcdem_cli.engine.forces import pair_forces
 from pcdem_cli.jit import call_with_constant
-from pcdem_cli.laws import registry, specialised
+from pcdem_cli.laws import contact_force, registry, specialised
 from pcdem_cli.protocols import pour_benchmark as pb
 
 CORE_FRACTION = 0.8  # of the outer radius; the rest is paste
@@ -28,12 +28,12 @@ REPEATS = 2000
 def _time_pair_kernel(sim, law, params, n_hist):
     particles, pairs, _ = sim.kernel_arrays()
     history = np.zeros((sim.owner.size, n_hist))
-    args = (particles, pairs._replace(history=history), specialised.variant(law, params),
-            params, sim.dt)
-    call_with_constant(pair_forces, args, at=2)
+    args = (particles, pairs._replace(history=history), contact_force.law_id(law),
+            specialised.variant(law, params), params, sim.dt)
+    call_with_constant(pair_forces, args, at=3)
     t0 = time.perf_counter()
     for _ in range(REPEATS):
-        call_with_constant(pair_forces, args, at=2)
+        call_with_constant(pair_forces, args, at=3)
     return (time.perf_counter() - t0) / REPEATS, int((history[:, 0] != 0).sum())
 
 

@@ -102,13 +102,13 @@ def law_cost(config: Path, blocks: int = 7, steps: int = 100) -> None:
             history[:, 0] = live
         moment = np.zeros((m, contact_force.moment_width(law, params)))
         args = (particles, pairs._replace(history=history, moment=moment),
-                specialised.variant(law, params), params, sim.dt)
-        jit.call_with_constant(pair_forces, args, at=2)
+                contact_force.law_id(law), specialised.variant(law, params), params, sim.dt)
+        jit.call_with_constant(pair_forces, args, at=3)
         times = []
         for _ in range(blocks):
             t0 = time.perf_counter()
             for _ in range(steps):
-                jit.call_with_constant(pair_forces, args, at=2)
+                jit.call_with_constant(pair_forces, args, at=3)
             times.append((time.perf_counter() - t0) / steps)
         return statistics.median(times)
 

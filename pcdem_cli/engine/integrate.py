@@ -43,10 +43,11 @@ def _damped(f, velocity, damping):
 
 
 @njit(**PARALLEL_JIT)
-def advance_particles(particles, pairs, wall_arrays, variant, params, gravity, damping, dt):
+def advance_particles(particles, pairs, wall_arrays, law, variant, params, gravity, damping,
+                      dt):
     """One step of every particle (module docstring); ``particles``, ``pairs`` and
     ``wall_arrays`` are ``state.ParticleArrays``, ``PairArrays`` and ``WallArrays``;
-    ``variant``: ``laws.specialised.variant``."""
+    ``law``: the law's id; ``variant``: ``laws.specialised.variant``."""
     literally(variant)
     x, v, w, x_ref = particles.x, particles.v, particles.w, particles.x_ref
     core_radius, layer, flags = particles.core_radius, particles.layer, particles.flags
@@ -98,7 +99,7 @@ def advance_particles(particles, pairs, wall_arrays, variant, params, gravity, d
                 continue  # the common case: far from this wall, no contact to keep
             dist = np.sqrt(dist2)
             u = r_t - dist
-            if u <= 0.0 and (not live or u <= -variant_reach(variant, layer[i], 0.0, params)):
+            if u <= 0.0 and (not live or u <= -variant_reach(variant, law, layer[i], 0.0, params)):
                 wall_history[i, k, :] = 0.0
                 continue
             hist = wall_history[i, k]
@@ -110,7 +111,7 @@ def advance_particles(particles, pairs, wall_arrays, variant, params, gravity, d
             c = Contact(u, u_dot, dt, core_radius[i], layer[i], 0.0, 0.0, True, mass_inertial[i],
                         (vx - u_dot * nx) * dt, (vy - u_dot * ny) * dt, (vz - u_dot * nz) * dt,
                         nx, ny, nz, w[i, 0], w[i, 1], w[i, 2])
-            fn, ftx, fty, ftz, mx, my, mz = variant_force(variant, c, params, hist)
+            fn, ftx, fty, ftz, mx, my, mz = variant_force(variant, law, c, params, hist)
             cx, cy, cz = ftx - fn * nx, fty - fn * ny, ftz - fn * nz
             fx += cx
             fy += cy

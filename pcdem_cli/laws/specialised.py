@@ -14,6 +14,13 @@ kernel.
 functions in the same order, tests/laws/test_specialised.py): it leaves out only the laws
 not named and the effects that are off. The single-contact driver and the two-sphere test
 keep the general ``contact_force``.
+
+Which kernels a run compiles is its choice (``variant(..., specialise=)``, the config's
+``numerics.engine_kernel``). Specialised, each effect set is its own kernel: the fastest first
+run, but a process that meets many effect sets compiles each (the default test suite meets
+about fifteen: its cold run took 13.5-15.8 min instead of 9.0). Shared (the default), a run
+with no effect compiles its law alone and every run with effects shares the ``SHARED``
+kernel, ``contact_force`` itself with every law and effect, compiled once.
 """
 
 import numpy as np
@@ -23,15 +30,21 @@ from numba.extending import overload
 from . import contact_force
 from .effects import chain
 
+#: the variant of the shared kernel: every law and every effect, the law id read at run time
+SHARED = -1
 
-def variant(law: str, params) -> int:
+
+def variant(law: str, params, specialise: bool = False) -> int:
     """The variant of law ``law`` with the packed row ``params``
     (``contact_force.packed_params``): the law's id, plus ``MAX_LAWS`` times the mask of the
-    effects switched on in the row."""
+    effects switched on in the row; unless ``specialise``, ``SHARED`` where any effect is on
+    (module docstring)."""
     law_id = contact_force.law_id(law)
     n_params = contact_force.SIZES[law_id][0]
     params = np.asarray(params)
     mask = chain.mask_of(params[n_params + 1:]) if params.shape[0] > n_params else 0
+    if mask and not specialise:
+        return SHARED
     return law_id + contact_force.MAX_LAWS * mask
 
 
@@ -48,34 +61,41 @@ def _constant(variant_type):
     return None
 
 
-def variant_force(variant, c, params, hist):
-    """(fn, ftx, fty, ftz, mx, my, mz) of contact ``c`` under ``variant`` (compiled code only)."""
+def variant_force(variant, law, c, params, hist):
+    """(fn, ftx, fty, ftz, mx, my, mz) of contact ``c`` under ``variant``; ``law``, the law's
+    id, is read only by the ``SHARED`` kernel (compiled code only)."""
     raise NotImplementedError("variant_force is compiled code: call it from a Numba kernel")
 
 
-def variant_reach(variant, t_i, t_j, params):
+def variant_reach(variant, law, t_i, t_j, params):
     """``contact_force.contact_reach`` of the variant's law (compiled code only)."""
     raise NotImplementedError("variant_reach is compiled code: call it from a Numba kernel")
 
 
 @overload(variant_force, inline="always", prefer_literal=True)
-def _variant_force(variant, c, params, hist):
+def _variant_force(variant, law, c, params, hist):
     if _constant(variant) is None:
         return None
-    law, mask = split(_constant(variant))
-    force = contact_force.LAW_FORCES[law]
-    n_params, n_hist = contact_force.SIZES[law]
+    if _constant(variant) == SHARED:
+        general = contact_force.contact_force
+
+        def impl(variant, law, c, params, hist):
+            return general(law, c, params, hist)
+        return impl
+    law_id, mask = split(_constant(variant))
+    force = contact_force.LAW_FORCES[law_id]
+    n_params, n_hist = contact_force.SIZES[law_id]
     effects = chain.chain_for(mask)
 
     if mask == 0:
-        def impl(variant, c, params, hist):
+        def impl(variant, law, c, params, hist):
             fn, ftx, fty, ftz = force(c, params, hist)
             if hist[0] == 0.0:
                 hist[:] = 0.0  # a forgotten contact restarts from a clean row
             return fn, ftx, fty, ftz, 0.0, 0.0, 0.0
         return impl
 
-    def impl(variant, c, params, hist):
+    def impl(variant, law, c, params, hist):
         fn, ftx, fty, ftz = force(c, params, hist)
         if hist[0] == 0.0:
             hist[:] = 0.0
@@ -86,11 +106,17 @@ def _variant_force(variant, c, params, hist):
 
 
 @overload(variant_reach, inline="always", prefer_literal=True)
-def _variant_reach(variant, t_i, t_j, params):
+def _variant_reach(variant, law, t_i, t_j, params):
     if _constant(variant) is None:
         return None
+    if _constant(variant) == SHARED:
+        general = contact_force.contact_reach
+
+        def impl(variant, law, t_i, t_j, params):
+            return general(law, t_i, t_j, params)
+        return impl
     reach = contact_force.LAW_REACHES[split(_constant(variant))[0]]
 
-    def impl(variant, t_i, t_j, params):
+    def impl(variant, law, t_i, t_j, params):
         return reach(t_i, t_j, params)
     return impl

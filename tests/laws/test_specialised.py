@@ -35,9 +35,9 @@ ALL_EFFECTS = {e.NAME: _example(e) for e in effect_registry.EFFECTS}
 
 
 @njit
-def _specialised(variant, c, params, hist):
+def _specialised(variant, law, c, params, hist):
     literally(variant)
-    return specialised.variant_force(variant, c, params, hist)
+    return specialised.variant_force(variant, law, c, params, hist)
 
 
 def _history():
@@ -55,7 +55,7 @@ def _compare(law: str, effects: dict, wall: bool) -> int:
     cfg = ContactConfig(law=law, scaling_K=1.0, effects=effects)
     params = contact_force.packed_params(cfg)
     law_id = contact_force.law_id(law)
-    variant = specialised.variant(law, params)
+    variant = specialised.variant(law, params, specialise=True)
     width = contact_force.history_width(law, params)
     hist_general, hist_special = np.zeros(width), np.zeros(width)
     loaded = 0
@@ -63,7 +63,7 @@ def _compare(law: str, effects: dict, wall: bool) -> int:
         c = make_contact(u, u_dot, DT, R, T, 0.0 if wall else R, 0.0 if wall else T, wall,
                          1e-3, ds=(ds, 0.5 * ds, 0.0), n=(0.0, 0.0, 1.0), w=(w, -w, 0.5 * w))
         general = contact_force.contact_force(law_id, c, params, hist_general)
-        special = _specialised(variant, c, params, hist_special)
+        special = _specialised(variant, law_id, c, params, hist_special)
         assert special == general
         assert np.array_equal(hist_special, hist_general)
         loaded += general[0] != 0.0
@@ -75,15 +75,18 @@ def test_each_law_alone_gives_the_general_contact_force_bit_for_bit(law):
     assert _compare(law, {}, wall=False) > 0
 
 
+@pytest.mark.slow  # compiles the chain with all ten effects: half a minute
 @pytest.mark.parametrize("wall", [False, True])
 def test_the_burger_law_with_every_effect_on_gives_the_general_force_bit_for_bit(wall):
     assert _compare("burger", ALL_EFFECTS, wall) > 0
 
 
-def test_an_effect_subset_gives_the_general_force_bit_for_bit():
-    subset = {name: ALL_EFFECTS[name] for name in ("paste_yield", "lubrication",
+@pytest.mark.parametrize("wall", [False, True])
+def test_an_effect_subset_gives_the_general_force_bit_for_bit(wall):
+    """The chain's first, a middle and its last slot, with the couple of the last."""
+    subset = {name: ALL_EFFECTS[name] for name in ("normal_dashpot", "lubrication",
                                                    "rolling_resistance")}
-    assert _compare("kelvin_voigt", subset, wall=False) > 0
+    assert _compare("kelvin_voigt", subset, wall) > 0
 
 
 def test_the_variant_names_the_law_and_the_effects_switched_on():
@@ -91,11 +94,15 @@ def test_the_variant_names_the_law_and_the_effects_switched_on():
     on = ("paste_yield", "film_yield", "rolling_resistance")
     params = contact_force.packed_params(ContactConfig(
         law="kelvin_voigt", scaling_K=1.0, effects={n: ALL_EFFECTS[n] for n in on}))
-    law_id, mask = specialised.split(specialised.variant("kelvin_voigt", params))
+    law_id, mask = specialised.split(specialised.variant("kelvin_voigt", params,
+                                                         specialise=True))
     assert law_id == contact_force.law_id("kelvin_voigt")
     assert {names[k] for k in range(len(names)) if mask >> k & 1} == set(on)
+    assert specialised.variant("kelvin_voigt", params) == specialised.SHARED
     no_effects = contact_force.packed_params(ContactConfig(law="hooke", effects={}))
-    assert specialised.variant("hooke", no_effects) == contact_force.law_id("hooke")
+    for specialise in (False, True):
+        assert specialised.variant("hooke", no_effects, specialise) == contact_force.law_id(
+            "hooke")
 
 
 def test_a_mask_beyond_the_compiled_effects_is_refused():
