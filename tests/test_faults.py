@@ -191,7 +191,7 @@ def test_a_signal_stops_a_run_with_one_line_and_a_readable_file(tmp_path, signum
 
 
 def test_sigterm_during_the_first_compile_ends_the_run_within_seconds(tmp_path):
-    """A fresh install compiles the engine for some 10-30 s, with no safe point in it: the
+    """A fresh install compiles the engine for a minute or more, with no safe point in it: the
     watchdog stops it where it is once the grace has passed, well within a batch scheduler's
     30 s, and the one line says why."""
     tag = uuid.uuid4().hex
@@ -203,7 +203,7 @@ def test_sigterm_during_the_first_compile_ends_the_run_within_seconds(tmp_path):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     _wait_for(lambda: [out / "specimens" / "seed_1" / "run.h5"])
     # the pour first compiles the step of its contacts (seconds) and passes a safe point; the
-    # engine's compile (10 s or more, cold) starts once that is cached
+    # engine's compile (a minute or more, cold) starts once that is cached
     # (a path that never exists keeps _wait_for waiting while none is cached)
     _wait_for(lambda: sorted(cache.glob("**/contact_step.wall_rates*.nbi"))
               or [cache / "not compiled yet"])

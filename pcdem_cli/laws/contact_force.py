@@ -23,9 +23,10 @@ in the on-disk cache (recompiled every run), and first-class function *types* do
 are called through a pointer that cannot be inlined (measured: about 10x slower per call).
 The branch is free (the same law for every pair) and each law's ``force`` is inlined from its
 own source (``py_func``) under the engine's flags. Every compiled law is part of every caller
-(compile time), so only registered laws are compiled in; the engine's kernels inline instead
-the force specialised to their run's law and effects (``laws.specialised``), which compiles
-far less. Numeric values enter as the ``params`` array, so changing a value never recompiles.
+(compile time), so only registered laws are compiled in; the engine's kernels inline it
+for runs with effects, or the force specialised to their run's law and effects
+(``laws.specialised``), which compiles far less. Numeric values enter as the ``params``
+array, so changing a value never recompiles.
 """
 
 import numpy as np

@@ -1,4 +1,5 @@
-"""The contact force specialised to one law and one set of effects: what the engine inlines.
+"""The contact force the engine inlines: specialised to one law and one set of effects, or
+shared by all.
 
 ``contact_force`` (its own module) compiles every registered law and every registered effect
 into each caller, so that a value or an effect switched on never recompiles. The price is the
@@ -7,8 +8,7 @@ where the run uses the Hooke law and no effect (docs/engine.md, "Cost"). The eng
 therefore take a *variant* instead of a law id: an integer that names the law and the enabled
 effects (``variant``), passed as a compile-time constant (``numba.literally``), so that Numba
 compiles, and caches on disk, one kernel per variant with only that law's force and those
-effects' terms in it. A run compiles what it uses; another effect set is one more cached
-kernel.
+effects' terms in it, or the ``SHARED`` kernel (below).
 
 ``variant_force`` gives the same forces as ``contact_force`` bit for bit (the same inlined
 functions in the same order, tests/laws/test_specialised.py): it leaves out only the laws
@@ -16,10 +16,10 @@ not named and the effects that are off. The single-contact driver and the two-sp
 keep the general ``contact_force``.
 
 Which kernels a run compiles is its choice (``variant(..., specialise=)``, the config's
-``numerics.engine_kernel``). Specialised, each effect set is its own kernel: the fastest first
-run, but a process that meets many effect sets compiles each (the default test suite meets
-about fifteen: its cold run took 13.5-15.8 min instead of 9.0). Shared (the default), a run
-with no effect compiles its law alone and every run with effects shares the ``SHARED``
+``numerics.engine_kernel``). Specialised, each effect set is its own kernel: the shortest
+first run, but a process that meets many effect sets compiles each (the default test suite
+meets about fifteen: its cold run took 13:28 and 15:45 instead of 9:02). Shared (the default),
+a run with no effect compiles its law alone and every run with effects shares the ``SHARED``
 kernel, ``contact_force`` itself with every law and effect, compiled once.
 """
 

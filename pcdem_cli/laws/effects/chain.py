@@ -12,8 +12,9 @@ over different effect sets cannot be cached reliably, and passing functions as a
 one specialisation per function object. A fixed chain compiles once, caches, and switching an
 effect on or off, or changing its values, only changes the packed float row (``registry.
 pack_effects``): no recompilation, and an off effect costs one load and one predictable branch.
-The general chain is what the single-contact driver and the two-sphere test use; the engine
-compiles ``chain_for`` its run's effects instead (below).
+The general chain is what the single-contact driver, the two-sphere test and the engine's
+shared kernel use; the engine's specialised kernels compile ``chain_for`` their run's effects
+instead (below).
 
 The chain and every effect's ``apply`` are inlined into the caller (``contact_force``, itself
 inlined into the engine's loops), as the laws are: called as functions they cost 48 ns per
@@ -22,7 +23,8 @@ pair kernel; inlined, the same results bit for bit (docs/engine.md, "The specime
 
 ``chain_for(mask)`` is the same chain specialised to the effects whose bits are set in
 ``mask`` (bit k: slot k), with no slot for the others: what the engine's kernels inline
-(``laws.specialised``), so that a run compiles only the effects it uses.
+(``laws.specialised``, ``numerics.engine_kernel: specialised``), so that a run compiles only
+the effects it uses.
 """
 
 from functools import cache
