@@ -17,8 +17,7 @@ import numpy as np
 
 from pcdem_cli.config.contact import ContactConfig
 from pcdem_cli.engine.forces import pair_forces
-from pcdem_cli.jit import call_with_constant
-from pcdem_cli.laws import contact_force, registry, specialised
+from pcdem_cli.laws import contact_force, registry
 from pcdem_cli.protocols import pour_benchmark as pb
 
 CORE_FRACTION = 0.8  # of the outer radius; the rest is paste
@@ -28,12 +27,11 @@ REPEATS = 2000
 def _time_pair_kernel(sim, law, params, n_hist):
     particles, pairs, _ = sim.kernel_arrays()
     history = np.zeros((sim.owner.size, n_hist))
-    args = (particles, pairs._replace(history=history), contact_force.law_id(law),
-            specialised.variant(law, params), params, sim.dt)
-    call_with_constant(pair_forces, args, at=3)
+    args = (particles, pairs._replace(history=history), law, params, sim.dt)
+    pair_forces(*args)
     t0 = time.perf_counter()
     for _ in range(REPEATS):
-        call_with_constant(pair_forces, args, at=3)
+        pair_forces(*args)
     return (time.perf_counter() - t0) / REPEATS, int((history[:, 0] != 0).sum())
 
 
@@ -51,7 +49,8 @@ def main() -> None:
     for module in registry.LAWS:
         name = module.NAME
         params = module.pack(pb.hooke_contact() if name == "hooke" else config)
-        costs[name] = _time_pair_kernel(sim, name, params, len(module.HISTORY))
+        costs[name] = _time_pair_kernel(sim, contact_force.law_id(name), params,
+                                        len(module.HISTORY))
     base = costs["hooke"][0]
     print(f"pairs listed: {sim.owner.size}, threads: {numba.get_num_threads()}")
     print(f"{'law':<14}{'pair kernel us/step':>20}{'contacts':>10}{'vs hooke':>10}")

@@ -73,7 +73,7 @@ def law_cost(config: Path, blocks: int = 7, steps: int = 100) -> None:
     from pcdem_cli import jit
     from pcdem_cli.config.loader import load_config
     from pcdem_cli.engine.forces import pair_forces
-    from pcdem_cli.laws import contact_force, specialised
+    from pcdem_cli.laws import contact_force
     from pcdem_cli.protocols.specimen import deposition, strike_off
     from pcdem_cli.protocols.specimen.run import prepare
     from pcdem_cli.protocols.specimen.scene import law_params
@@ -102,13 +102,13 @@ def law_cost(config: Path, blocks: int = 7, steps: int = 100) -> None:
             history[:, 0] = live
         moment = np.zeros((m, contact_force.moment_width(law, params)))
         args = (particles, pairs._replace(history=history, moment=moment),
-                contact_force.law_id(law), specialised.variant(law, params), params, sim.dt)
-        jit.call_with_constant(pair_forces, args, at=3)
+                contact_force.law_id(law), params, sim.dt)
+        pair_forces(*args)
         times = []
         for _ in range(blocks):
             t0 = time.perf_counter()
             for _ in range(steps):
-                jit.call_with_constant(pair_forces, args, at=3)
+                pair_forces(*args)
             times.append((time.perf_counter() - t0) / steps)
         return statistics.median(times)
 

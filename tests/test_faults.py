@@ -191,7 +191,7 @@ def test_a_signal_stops_a_run_with_one_line_and_a_readable_file(tmp_path, signum
 
 
 def test_sigterm_during_the_first_compile_ends_the_run_within_seconds(tmp_path):
-    """A fresh install compiles the engine for a minute or more, with no safe point in it: the
+    """A fresh install compiles the engine for a minute or two, with no safe point in it: the
     watchdog stops it where it is once the grace has passed, well within a batch scheduler's
     30 s, and the one line says why."""
     tag = uuid.uuid4().hex

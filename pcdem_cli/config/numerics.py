@@ -122,7 +122,3 @@ class NumericsConfig(StrictModel):
         0.1, ge=0.0, lt=1.0, description="local non-viscous damping during deposition only"
     )
     output: OutputConfig = OutputConfig()
-    engine_kernel: Literal["shared", "specialised"] = Field(
-        "shared", description="shared: a run with effects uses the engine kernel compiled once "
-        "for every law and effect set; specialised: its law and effects alone (a shorter first "
-        "compile, one more cached kernel per effect set; docs/engine.md)")

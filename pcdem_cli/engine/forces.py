@@ -11,9 +11,7 @@ its normal part gives u_dot = v_rel . n (positive approaching) and its tangentia
 dt, the tangential displacement increment passed to the law. The force on i is
 F_i = -fn n + ft, on j it is -F_i; the torques are a_i n x ft on i and a_j n x ft on j.
 
-The law and its effects are one call, ``laws.specialised.variant_force``, inlined here: the
-kernel is compiled per ``variant`` (a constant: the law and the enabled effects, or the kernel
-shared by all), with only those in it.
+The law and its effects are one call, ``laws.contact_force.contact_force``, inlined here.
 Effects (``pcdem_cli.laws.effects``) see the relative angular velocity w_i - w_j and may add
 a couple M (rolling resistance): M on i, -M on j. ``moment`` then has six columns
 (``contact_force.moment_width``), n x ft and M; without effects it has three, and the only
@@ -33,19 +31,17 @@ state to 0.
 """
 
 import numpy as np
-from numba import literally, njit, prange
+from numba import njit, prange
 
 from ..jit import PARALLEL_JIT
+from ..laws.contact_force import contact_force, contact_reach
 from ..laws.contract import Contact
-from ..laws.specialised import variant_force, variant_reach
 
 
 @njit(**PARALLEL_JIT)
-def pair_forces(particles, pairs, law, variant, params, dt):
+def pair_forces(particles, pairs, law, params, dt):
     """Fill force (m, 3), moment (m, 3 or 6) and arm (m, 2) of every listed pair
-    (``particles``: ``state.ParticleArrays``, ``pairs``: ``state.PairArrays``; ``law``: the
-    law's id; ``variant``: ``laws.specialised.variant``)."""
-    literally(variant)
+    (``particles``: ``state.ParticleArrays``, ``pairs``: ``state.PairArrays``)."""
     x, v, w = particles.x, particles.v, particles.w
     core_radius, layer = particles.core_radius, particles.layer
     mass_inertial = particles.mass_inertial
@@ -67,7 +63,7 @@ def pair_forces(particles, pairs, law, variant, params, dt):
             continue  # apart, no contact to keep: its rows are zero already (docstring)
         dist = np.sqrt(dist2)
         u = touching - dist
-        if u <= 0.0 and u <= -variant_reach(variant, law, layer[i], layer[j], params):
+        if u <= 0.0 and u <= -contact_reach(law, layer[i], layer[j], params):
             # a contact stretched beyond the law's reach: forgotten, its rows cleared
             history[p, :] = 0.0
             force[p, 0] = force[p, 1] = force[p, 2] = 0.0
@@ -95,7 +91,7 @@ def pair_forces(particles, pairs, law, variant, params, dt):
         c = Contact(u, u_dot, dt, core_radius[i], layer[i], core_radius[j], layer[j], False,
                     m_eff, dsx, dsy, dsz, nx, ny, nz, w[i, 0] - w[j, 0], w[i, 1] - w[j, 1],
                     w[i, 2] - w[j, 2])
-        fn, ftx, fty, ftz, mx, my, mz = variant_force(variant, law, c, params, hist)
+        fn, ftx, fty, ftz, mx, my, mz = contact_force(law, c, params, hist)
         force[p, 0] = ftx - fn * nx
         force[p, 1] = fty - fn * ny
         force[p, 2] = ftz - fn * nz

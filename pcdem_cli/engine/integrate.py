@@ -24,11 +24,11 @@ loop when to rebuild without a serial pass over the particles.
 """
 
 import numpy as np
-from numba import literally, njit, prange
+from numba import njit, prange
 
 from ..jit import JIT, PARALLEL_JIT
+from ..laws.contact_force import contact_force, contact_reach
 from ..laws.contract import Contact
-from ..laws.specialised import variant_force, variant_reach
 from .state import FLAG_FIXED
 from .walls import RECORD, VELOCITY, closest_point
 
@@ -43,12 +43,9 @@ def _damped(f, velocity, damping):
 
 
 @njit(**PARALLEL_JIT)
-def advance_particles(particles, pairs, wall_arrays, law, variant, params, gravity, damping,
-                      dt):
+def advance_particles(particles, pairs, wall_arrays, law, params, gravity, damping, dt):
     """One step of every particle (module docstring); ``particles``, ``pairs`` and
-    ``wall_arrays`` are ``state.ParticleArrays``, ``PairArrays`` and ``WallArrays``;
-    ``law``: the law's id; ``variant``: ``laws.specialised.variant``."""
-    literally(variant)
+    ``wall_arrays`` are ``state.ParticleArrays``, ``PairArrays`` and ``WallArrays``."""
     x, v, w, x_ref = particles.x, particles.v, particles.w, particles.x_ref
     core_radius, layer, flags = particles.core_radius, particles.layer, particles.flags
     mass_inertial, mass_gravity = particles.mass_inertial, particles.mass_gravity
@@ -99,7 +96,7 @@ def advance_particles(particles, pairs, wall_arrays, law, variant, params, gravi
                 continue  # the common case: far from this wall, no contact to keep
             dist = np.sqrt(dist2)
             u = r_t - dist
-            if u <= 0.0 and (not live or u <= -variant_reach(variant, law, layer[i], 0.0, params)):
+            if u <= 0.0 and (not live or u <= -contact_reach(law, layer[i], 0.0, params)):
                 wall_history[i, k, :] = 0.0
                 continue
             hist = wall_history[i, k]
@@ -111,7 +108,7 @@ def advance_particles(particles, pairs, wall_arrays, law, variant, params, gravi
             c = Contact(u, u_dot, dt, core_radius[i], layer[i], 0.0, 0.0, True, mass_inertial[i],
                         (vx - u_dot * nx) * dt, (vy - u_dot * ny) * dt, (vz - u_dot * nz) * dt,
                         nx, ny, nz, w[i, 0], w[i, 1], w[i, 2])
-            fn, ftx, fty, ftz, mx, my, mz = variant_force(variant, law, c, params, hist)
+            fn, ftx, fty, ftz, mx, my, mz = contact_force(law, c, params, hist)
             cx, cy, cz = ftx - fn * nx, fty - fn * ny, ftz - fn * nz
             fx += cx
             fy += cy

@@ -11,7 +11,7 @@ import numba
 import numpy as np
 
 from .. import interrupt, jit
-from ..laws import contact_force, specialised
+from ..laws import contact_force
 from . import neighbors
 from .forces import largest_overlap_fraction
 from .history import carry_over
@@ -39,24 +39,19 @@ class Simulation:
     particles: ``state.Particles`` (copied); walls: iterable of (kind, row) from
     ``walls``; law: a registered law name; params: its packed float64 row
     (``laws.contact_force.packed_params``); dt: time step, s; skin: Verlet skin, m; damping:
-    local non-viscous damping coefficient (0 = off); specialise: compile the contact kernels
-    for this law and effect set alone (``laws.specialised``; else a run with effects uses the
-    kernel shared by every law and effect set). Building one prepares Numba for the run
+    local non-viscous damping coefficient (0 = off). Building one prepares Numba for the run
     (``pcdem_cli.jit.prepare``: stale cached kernels cleared, the threading layer chosen).
     """
 
     def __init__(self, particles: Particles, walls=(), *, law: str, params, dt: float,
                  skin: float, gravity=(0.0, 0.0, -9.81), damping: float = 0.0,
-                 limits: HealthLimits = HealthLimits(), check_every: int = CHECK_EVERY,
-                 specialise: bool = False):
+                 limits: HealthLimits = HealthLimits(), check_every: int = CHECK_EVERY):
         jit.prepare()
         self.particles = particles.permuted(np.arange(particles.n))
         self.wall_kinds, self.walls = wall_arrays(walls)
         self.law_name = law
         self.law = contact_force.law_id(law)
         self.params = np.ascontiguousarray(params, dtype=np.float64)
-        self.specialise = bool(specialise)
-        self.variant = specialised.variant(law, self.params, self.specialise)
         self.n_history = contact_force.history_width(law, self.params)
         self.dt = float(dt)
         self.skin = float(skin)
@@ -165,9 +160,8 @@ class Simulation:
 
     def _run_compiled(self, n_steps: int) -> tuple[int, bool]:
         half_skin2 = (0.5 * self.skin) ** 2
-        args = (n_steps, self.dt, half_skin2, *self.kernel_arrays(), self.law, self.variant,
-                self.params, self.gravity, self.damping)
-        done, stale = jit.call_with_constant(run_steps, args, at=7)
+        done, stale = run_steps(n_steps, self.dt, half_skin2, *self.kernel_arrays(), self.law,
+                                self.params, self.gravity, self.damping)
         self.step_count += done
         return done, stale
 
@@ -209,7 +203,6 @@ class Simulation:
         self.law_name = law
         self.law = contact_force.law_id(law)
         self.params = np.ascontiguousarray(params, dtype=np.float64)
-        self.variant = specialised.variant(law, self.params, self.specialise)
         self.n_history = contact_force.history_width(law, self.params)
         self.history = np.zeros((self.owner.size, self.n_history))
         self.wall_history = np.zeros((self.particles.n, len(self.wall_kinds), self.n_history))
@@ -240,7 +233,6 @@ class Simulation:
         p = self.particles
         scaling = p.mass_inertial / p.mass_gravity if p.n else np.ones(1)
         return {"law": self.law_name, "dt_s": self.dt, "skin_m": self.skin,
-                "engine_kernel": "specialised" if self.specialise else "shared",
                 "local_damping": self.damping,
                 "inertia_scaling_min": float(scaling.min()),
                 "inertia_scaling_max": float(scaling.max()),

@@ -8,7 +8,7 @@ driver rebuilds and calls again; rebuilds are rare, so the Python overhead is pa
 rebuild, not once per step.
 """
 
-from numba import literally, njit
+from numba import njit
 
 from ..jit import JIT
 from .forces import pair_forces
@@ -34,21 +34,18 @@ def _wall_reactions(walls, wall_force, reaction):
 
 
 @njit(**JIT)
-def run_steps(n_steps, dt, half_skin2, particles, pairs, wall_arrays, law, variant, params,
-              gravity, damping):
+def run_steps(n_steps, dt, half_skin2, particles, pairs, wall_arrays, law, params, gravity,
+              damping):
     """Advance up to n_steps; returns (steps done, whether the pair list must be rebuilt).
 
     ``particles``, ``pairs``, ``wall_arrays``: ``state.ParticleArrays``, ``PairArrays``,
-    ``WallArrays``; ``law``: the law's id; ``variant``: the kernel to compile, a constant
-    (``laws.specialised.variant``; from Python: ``jit.call_with_constant``); ``params``: the
-    packed row (``laws.contact_force``).
+    ``WallArrays``; ``law``, ``params``: the law id and the packed row (``laws.contact_force``).
     """
-    literally(variant)
     walls, origin_ref = wall_arrays.rows, wall_arrays.origin_ref
     for step in range(n_steps):
-        pair_forces(particles, pairs, law, variant, params, dt)
-        largest = advance_particles(particles, pairs, wall_arrays, law, variant, params,
-                                    gravity, damping, dt)
+        pair_forces(particles, pairs, law, params, dt)
+        largest = advance_particles(particles, pairs, wall_arrays, law, params, gravity, damping,
+                                    dt)
         _wall_reactions(walls, wall_arrays.force, wall_arrays.reaction)
         for k in range(walls.shape[0]):
             moved2 = 0.0

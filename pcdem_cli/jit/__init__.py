@@ -1,5 +1,5 @@
-"""How pcdem's compiled code is built and started: the Numba flags, the stale-cache guard,
-the threading layer and the call of a kernel compiled for a constant.
+"""How pcdem's compiled code is built and started: the Numba flags, the stale-cache guard and
+the threading layer.
 
 It sits below every package with compiled code (laws, engine, calibrate). Importing it
 changes nothing: ``prepare()`` does the two things that must happen once per process before
@@ -9,10 +9,9 @@ the first compiled kernel runs, and is called where work starts (the command lin
 
 from .cache_guard import drop_stale_cache
 from .flags import INLINE, JIT, PARALLEL_JIT
-from .specialise import call_with_constant
 from .threads import prefer_openmp, threading_layer
 
-__all__ = ["INLINE", "JIT", "PARALLEL_JIT", "call_with_constant", "prepare", "threading_layer"]
+__all__ = ["INLINE", "JIT", "PARALLEL_JIT", "prepare", "threading_layer"]
 
 _prepared = False
 

@@ -22,11 +22,9 @@ compiled function on the *identity* of a dispatcher argument, so such kernels ar
 in the on-disk cache (recompiled every run), and first-class function *types* do cache but
 are called through a pointer that cannot be inlined (measured: about 10x slower per call).
 The branch is free (the same law for every pair) and each law's ``force`` is inlined from its
-own source (``py_func``) under the engine's flags. Every compiled law is part of every caller
-(compile time), so only registered laws are compiled in; the engine's kernels inline it
-for runs with effects, or the force specialised to their run's law and effects
-(``laws.specialised``), which compiles far less. Numeric values enter as the ``params``
-array, so changing a value never recompiles.
+own source (``py_func``) under the engine's flags. Every compiled law is part of every kernel
+(compile time), so only registered laws are compiled in. Numeric values enter as the
+``params`` array, so changing a value never recompiles.
 """
 
 import numpy as np
@@ -63,10 +61,6 @@ _R0, _R1, _R2, _R3, _R4, _R5, _R6, _R7 = tuple(
     njit(**INLINE)(law.reach.py_func) for law in COMPILED) + (_no_reach,) * _UNUSED
 #: (parameters, history slots) of each compiled law: the effect blocks start after them
 _SIZES = tuple((len(law.PARAMS), len(law.HISTORY)) for law in COMPILED) + ((0, 0),) * _UNUSED
-#: the compiled laws' force and reach, and their sizes, by law id (``laws.specialised``)
-LAW_FORCES = (_F0, _F1, _F2, _F3, _F4, _F5, _F6, _F7)[:N_LAWS]
-LAW_REACHES = (_R0, _R1, _R2, _R3, _R4, _R5, _R6, _R7)[:N_LAWS]
-SIZES = _SIZES[:N_LAWS]
 
 
 def law_id(name: str) -> int:

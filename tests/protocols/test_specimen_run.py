@@ -441,23 +441,3 @@ def _timeless(value):
     if isinstance(value, list):
         return [_timeless(v) for v in value]
     return value
-
-
-def test_the_specialised_engine_kernel_gives_the_shared_kernel_s_specimen_bit_for_bit(
-        small_cfg, tmp_path):
-    """``numerics.engine_kernel: specialised`` compiles the run's law and effects alone
-    (docs/engine.md, "One kernel per law and effect set"): the same specimen, every stage."""
-    assert small_cfg.contact.effects  # the shared kernel is the one with every effect
-    runs, series = {}, {}
-    for kernel in ("shared", "specialised"):
-        cfg = small_cfg.model_copy(update={"numerics": small_cfg.numerics.model_copy(
-            update={"engine_kernel": kernel})})
-        runs[kernel] = run_specimen(cfg, SEED, tmp_path / kernel)
-        series[kernel] = read_series(tmp_path / kernel / "run.h5", compaction.NAME)
-    for kernel in runs:
-        assert read_provenance(tmp_path / kernel / "run.h5")["numerics"]["engine"][
-            "engine_kernel"] == kernel
-        del runs[kernel]["config_sha256"]  # the configs differ in that field alone
-    assert _timeless(runs["shared"]) == _timeless(runs["specialised"])
-    for key in ("load_N", "plate_z_m", "kinetic_energy_J"):
-        np.testing.assert_array_equal(series["shared"][key], series["specialised"][key])

@@ -12,22 +12,12 @@ over different effect sets cannot be cached reliably, and passing functions as a
 one specialisation per function object. A fixed chain compiles once, caches, and switching an
 effect on or off, or changing its values, only changes the packed float row (``registry.
 pack_effects``): no recompilation, and an off effect costs one load and one predictable branch.
-The general chain is what the single-contact driver, the two-sphere test and the engine's
-shared kernel use; the engine's specialised kernels compile ``chain_for`` their run's effects
-instead (below).
 
 The chain and every effect's ``apply`` are inlined into the caller (``contact_force``, itself
 inlined into the engine's loops), as the laws are: called as functions they cost 48 ns per
 contact on the struck-off Ca0.29 pair list even with every effect off, 0.37 ms of a 1.26 ms
 pair kernel; inlined, the same results bit for bit (docs/engine.md, "The specimen's step").
-
-``chain_for(mask)`` is the same chain specialised to the effects whose bits are set in
-``mask`` (bit k: slot k), with no slot for the others: what the engine's kernels inline
-(``laws.specialised``, ``numerics.engine_kernel: specialised``), so that a run compiles only
-the effects it uses.
 """
-
-from functools import cache
 
 from numba import njit
 
@@ -113,65 +103,3 @@ def apply_effects(c, f, params, hist):
         if params[p] != 0.0:
             f = _S11(c, f, params[p + 1 :], hist[h:])
     return f
-
-
-def mask_of(row) -> int:
-    """The bits of the effects switched on in a chain row (``registry.pack_effects``)."""
-    mask = 0
-    for k in range(N_EFFECTS):
-        if row[int(row[HEADER * k])] != 0.0:
-            mask |= 1 << k
-    return mask
-
-
-@cache
-def chain_for(mask: int):
-    """An inlinable ``apply_effects`` for the effects of ``mask`` alone, in chain order: the
-    same terms in the same order as ``apply_effects`` with the others off. Each slot's switch
-    is a constant of the closure, so Numba prunes the slots that are off before it inlines
-    anything (as it prunes the unused slots above); no flag is read at run time."""
-    if mask >> N_EFFECTS:
-        raise ValueError(f"effect mask {mask} has bits beyond the {N_EFFECTS} compiled effects")
-    on0, on1, on2, on3, on4, on5, on6, on7, on8, on9, on10, on11 = (
-        bool(mask >> k & 1) for k in range(MAX_EFFECTS))
-
-    def apply_enabled(c, f, params, hist):
-        if on0:
-            p, h = _offsets(params, 0)
-            f = _S0(c, f, params[p + 1 :], hist[h:])
-        if on1:
-            p, h = _offsets(params, 1)
-            f = _S1(c, f, params[p + 1 :], hist[h:])
-        if on2:
-            p, h = _offsets(params, 2)
-            f = _S2(c, f, params[p + 1 :], hist[h:])
-        if on3:
-            p, h = _offsets(params, 3)
-            f = _S3(c, f, params[p + 1 :], hist[h:])
-        if on4:
-            p, h = _offsets(params, 4)
-            f = _S4(c, f, params[p + 1 :], hist[h:])
-        if on5:
-            p, h = _offsets(params, 5)
-            f = _S5(c, f, params[p + 1 :], hist[h:])
-        if on6:
-            p, h = _offsets(params, 6)
-            f = _S6(c, f, params[p + 1 :], hist[h:])
-        if on7:
-            p, h = _offsets(params, 7)
-            f = _S7(c, f, params[p + 1 :], hist[h:])
-        if on8:
-            p, h = _offsets(params, 8)
-            f = _S8(c, f, params[p + 1 :], hist[h:])
-        if on9:
-            p, h = _offsets(params, 9)
-            f = _S9(c, f, params[p + 1 :], hist[h:])
-        if on10:
-            p, h = _offsets(params, 10)
-            f = _S10(c, f, params[p + 1 :], hist[h:])
-        if on11:
-            p, h = _offsets(params, 11)
-            f = _S11(c, f, params[p + 1 :], hist[h:])
-        return f
-
-    return njit(**INLINE)(apply_enabled)

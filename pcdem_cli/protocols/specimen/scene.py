@@ -121,8 +121,7 @@ def build_simulation(cfg: MixConfig, scene: Scene, core_stiffness: float, stage)
                       skin=skin(p, SETTLING_SKIN_FRACTION),
                       limits=HealthLimits(max_overlap_fraction=0.5,
                                           max_speed_m_per_s=MAX_SPEED_M_PER_S,
-                                          step_field=step_field(cfg)),
-                      specialise=cfg.numerics.engine_kernel == "specialised")
+                                          step_field=step_field(cfg)))
 
 
 def step_field(cfg: MixConfig) -> str:
