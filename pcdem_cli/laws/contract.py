@@ -48,7 +48,8 @@ An **effect** (``pcdem_cli/laws/effects/``, see that package) declares ``NAME``,
 ``PARAMS``, ``pack``, ``SCALED_BY_K`` (the ``Params`` fields that ``contact.scaling_K``
 multiplies: a paste property is written for the two-sphere paste, K = 1, like Table 2),
 ``HISTORY``, ``step_limits(p, volume_m3, radius_m)`` (as a law's, at a contact between cores of
-effective radius ``radius_m``: a film force depends on it), ``SIGNATURE``, ``APPLIES_TO`` and
+effective radius ``radius_m``: a film force depends on it), ``SIGNATURE``, ``APPLIES_TO`` (the
+experiments the diagnosis tries it on; empty only with ``NOT_A_CANDIDATE``, the reason) and
 ``apply(c: Contact, f, params, hist) -> f`` with f = (fn, ftx, fty, ftz, mx, my, mz): the
 forces and the effects' torque M on i so far (a couple: −M acts on j), its term added.
 """
@@ -142,6 +143,9 @@ def _fitting(module) -> None:
     unknown = [e for e in applies if e not in EXPERIMENTS]
     if unknown:
         _fail(module, f"APPLIES_TO names {', '.join(unknown)}; allowed: {', '.join(EXPERIMENTS)}")
+    if not applies and not getattr(module, "NOT_A_CANDIDATE", ""):
+        _fail(module, "APPLIES_TO is empty: an effect the diagnosis never tries says why in "
+              "NOT_A_CANDIDATE")
     if not isinstance(fitting, dict) or sorted(fitting) != sorted(applies):
         _fail(module, f"FITTING must map each experiment of APPLIES_TO ({', '.join(applies)}) "
               "to its fitting.Fitting")

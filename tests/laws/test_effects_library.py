@@ -23,6 +23,7 @@ from pcdem_cli.laws.effects import (
     rolling_resistance,
     shear_thinning,
     wall_adhesion,
+    wall_friction,
 )
 from pcdem_cli.laws.geometry import paste_overlap_volume
 
@@ -219,7 +220,8 @@ def test_willetts_steepest_slope_is_the_one_the_step_uses():
 def test_every_effect_declares_its_signature_and_where_it_applies():
     for effect in registry.EFFECTS:
         assert set(effect.SIGNATURE) == {"rate", "phase", "range", "mix"}, effect.NAME
-        assert set(effect.APPLIES_TO) <= {"two_sphere", "specimen"} and effect.APPLIES_TO
+        assert set(effect.APPLIES_TO) <= {"two_sphere", "specimen"}
+        assert effect.APPLIES_TO or effect.NOT_A_CANDIDATE, effect.NAME  # tried, or why not
         assert len(effect.pack(effect.Params.model_validate(
             _example(effect)))) == len(effect.PARAMS)
 
@@ -258,6 +260,80 @@ def test_wall_adhesion_acts_at_walls_only_against_the_sliding():
     assert pair == (0.0,) * 7
 
 
+def _rub(mu, steps, ds, law=(2.0, 0.7, -0.3, 0.0, 0.0, 0.0, 0.0), wall=True, n=(0.0, 0.0, 1.0),
+         hist=None):
+    """wall_friction's forces after ``steps`` steps of sliding ``ds`` under the forces ``law``
+    of everything before it in the chain."""
+    hist = np.zeros(3) if hist is None else hist
+    row = np.array(wall_friction.pack(wall_friction.Params(friction_coefficient=mu)))
+    out = None
+    for _ in range(steps):
+        c = contact(U, 0.0, 1e-4, R, T, 0.0 if wall else R, 0.0 if wall else T, wall, ds=ds,
+                    n=n)
+        out = wall_friction.apply(c, law, row, hist)
+    return out, hist
+
+
+def test_wall_friction_replaces_the_walls_shear_by_coulomb_on_the_normal_force():
+    """At a wall the tangential force before it (the law's and the paste's) is replaced: an
+    elastic spring μ_w·N/δ, then sliding at μ_w·N against the motion, whatever the speed."""
+    mu, n_force, delta = 0.2, 2.0, 1e-5
+    for step in (1e-7, 1e-6, 1e-5):  # 1 mm/s to 10 cm/s at dt = 1e-4 s
+        ds = np.array([0.6, -0.8, 0.0]) * step
+        first, _ = _rub(mu, 1, ds)
+        assert np.linalg.norm(first[1:4]) == pytest.approx(
+            min(mu * n_force * step / delta, mu * n_force), rel=1e-12)
+        out, _ = _rub(mu, int(3e-5 / step), ds)  # 3 δ of sliding
+        assert out[0] == 2.0 and out[4:] == NO_SPIN  # the normal force and torque untouched
+        shear = np.array(out[1:4])
+        assert np.linalg.norm(shear) == pytest.approx(mu * n_force, rel=1e-12)
+        assert shear @ ds == pytest.approx(-np.linalg.norm(shear) * np.linalg.norm(ds))
+    # a frictionless mould: no shear at all, whatever came before
+    assert _rub(0.0, 5, np.array([1e-6, 0.0, 0.0]))[0][1:4] == (0.0, 0.0, 0.0)
+    # a wall that pulls (the films in tension) holds nothing by friction
+    pulled = (-0.5, 0.7, -0.3, 0.0, 0.0, 0.0, 0.0)
+    assert _rub(0.3, 5, np.array([1e-6, 0.0, 0.0]), law=pulled)[0][1:4] == (0.0, 0.0, 0.0)
+    # pair contacts are untouched
+    law = (2.0, 0.7, -0.3, 0.0, 0.1, 0.2, 0.3)
+    assert _rub(0.2, 5, np.array([1e-6, 0.0, 0.0]), law=law, wall=False)[0] == law
+
+
+def test_wall_friction_turns_with_the_contact_and_resets_when_apart():
+    ds = np.array([1e-6, 0.0, 0.0])
+    _, hist = _rub(0.2, 40, ds)
+    out, _ = _rub(0.2, 1, np.zeros(3), n=(1.0, 0.0, 0.0), hist=hist)  # stored along the normal
+    assert out[1:4] == (0.0, 0.0, 0.0)
+    _, hist = _rub(0.2, 40, ds)
+    row = np.array(wall_friction.pack(wall_friction.Params(friction_coefficient=0.2)))
+    wall_friction.apply(contact(-1e-4, 0.0, 1e-4, R, T, 0.0, 0.0, True), ZERO, row, hist)
+    assert list(hist) == [0.0, 0.0, 0.0]
+
+
+def test_wall_friction_in_the_chain_takes_the_paste_shear_off_the_wall_only():
+    """Through the compiled chain: layer_bearing's shear at a wall is replaced by μ_w·N, and a
+    pair contact gets the same forces as without the mould's friction, bit for bit."""
+    bearing = {"yield_stress_Pa": 5e3, "friction_coefficient": 0.3}
+    plain = ContactConfig(effects={"layer_bearing": bearing}).effects
+    oiled = ContactConfig(effects={"layer_bearing": bearing,
+                                   "wall_friction": {"friction_coefficient": 0.1}}).effects
+
+    def slide(effects, wall):
+        row = registry.pack_effects(effects)
+        hist = np.zeros(len(registry.history_names()))
+        for _ in range(60):
+            c = contact(U, 0.0, 1e-4, R, T, 0.0 if wall else R, 0.0 if wall else T, wall,
+                        ds=(1e-6, 0.0, 0.0))
+            out = chain.apply_effects(c, (0.4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), row, hist)
+        return out
+
+    assert slide(oiled, False) == slide(plain, False)
+    walled = slide(oiled, True)
+    assert walled[0] == slide(plain, True)[0]  # the normal force as before
+    assert walled[1] == pytest.approx(-0.1 * walled[0], rel=1e-12)  # μ_w·N, not the paste's
+    paste = 5e3 * layer_bearing.contact_disc_area(U, R + T, 0.0, True) + 0.3 * walled[0]
+    assert slide(plain, True)[1] == pytest.approx(-paste, rel=1e-12)  # what it replaced
+
+
 def test_every_effect_states_what_it_adds_to_the_stable_step():
     volume, radius = 2e-9, 2.5e-3
     expected = {  # (stiffness N/m, dashpot N·s/m), from each module's formula
@@ -270,6 +346,7 @@ def test_every_effect_states_what_it_adds_to_the_stable_step():
         "film_yield": {"yield_stress_Pa": 40.0},
         "layer_bearing": {"yield_stress_Pa": 40.0},
         "herschel_bulkley": {"consistency_Pa_s_n": 2.0, "min_gap_m": 4e-5},
+        "wall_friction": {"friction_coefficient": 0.2},
         "rolling_resistance": {"coefficient": 0.1, "tangential_stiffness_N_per_m": 2e3},
     }
     values = {"normal_dashpot": (0.0, 3.0),
@@ -284,6 +361,7 @@ def test_every_effect_states_what_it_adds_to_the_stable_step():
               # its yield spring likewise; its Newtonian film at the cut-off, ending at 2R*
               "herschel_bulkley": (math.inf, 6.0 * math.pi * 2.0 * radius**2 / 4e-5
                                    * (1 - 4e-5 / (2 * radius)) ** 2),
+              "wall_friction": (math.inf, 0.0),  # its spring follows N: the cap binds
               "rolling_resistance": (2.5 * 2e3, 0.0)}
     assert set(expected) == set(registry.effect_names())
     totals = {False: [0.0, 0.0], True: [0.0, 0.0]}  # the uncapped effects', the capped ones'
@@ -298,7 +376,7 @@ def test_every_effect_states_what_it_adds_to_the_stable_step():
         assert registry.step_limits(enabled, volume, radius, capped=capped) == pytest.approx(
             tuple(total), rel=1e-12)
     assert {n for n in expected if getattr(registry.get_effect(n), "CAPPED", False)} == {
-        "paste_yield", "film_yield", "layer_bearing", "herschel_bulkley"}
+        "paste_yield", "film_yield", "layer_bearing", "herschel_bulkley", "wall_friction"}
 
 
 def test_a_stage_caps_every_unset_yield_spring_at_its_frequency():

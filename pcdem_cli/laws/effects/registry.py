@@ -29,13 +29,15 @@ from . import (
     rolling_resistance,
     shear_thinning,
     wall_adhesion,
+    wall_friction,
 )
 
-#: the registry, in order of application. Rolling resistance comes last: its torque limit uses
-#: the normal force with every other effect in it.
+#: the registry, in order of application. The mould's friction comes after every force it
+#: replaces the wall's shear of and reads the normal force of; rolling resistance comes last:
+#: its torque limit uses the normal force with every other effect in it.
 EFFECTS: tuple[ModuleType, ...] = (normal_dashpot, paste_yield, shear_thinning, capillary,
                                    wall_adhesion, lubrication, film_yield, layer_bearing,
-                                   herschel_bulkley, rolling_resistance)
+                                   herschel_bulkley, wall_friction, rolling_resistance)
 check_registry(EFFECTS, check_effect)
 HEADER = 2  # floats per effect in the header: parameter offset, history offset
 
