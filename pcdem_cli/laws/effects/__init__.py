@@ -11,9 +11,10 @@ Recipe for a new effect ``<name>`` (the contract is in ``laws/contract.py``):
    resolves it (a force that flips with the sign of a speed is written as a stiff spring-slider,
    not a steep rate function: that keeps it finite); ``SIGNATURE`` and ``APPLIES_TO`` (what the
    diagnosis reads; an effect it must never try, a choice rather than a missing force, has an
-   empty ``APPLIES_TO`` and says why in ``NOT_A_CANDIDATE``); and an njit ``apply(c, f, params, hist) -> f``: ``c`` the contact
-   (``contract.Contact``), ``f`` = (fn, ftx, fty, ftz, mx, my, mz) the forces and the effects'
-   torque on i so far, returned with its term added. An effect acts on a contact the law keeps
+   empty ``APPLIES_TO`` and says why in ``NOT_A_CANDIDATE``); and an njit
+   ``apply(c, f, params, hist) -> f``: ``c`` the contact (``contract.Contact``), ``f`` =
+   (fn, ftx, fty, ftz, mx, my, mz) the forces and the effects' torque on i so far, returned
+   with its term added. An effect acts on a contact the law keeps
    (while the law's state is not 0). ``FITTING``: for each experiment of ``APPLIES_TO``, a
    ``fitting.Fitting`` of the Params fields the diagnosis and calibration fit, their bounds
    and starts (``fitting.py``). Optional: ``NEEDS_PASTE_LAYER = True`` for a film that ends
