@@ -12,7 +12,7 @@ import numpy as np
 
 from .. import interrupt, jit
 from ..laws import contact_force
-from . import neighbors
+from . import neighbors, warmup
 from .forces import largest_overlap_fraction
 from .history import carry_over
 from .numerics import EngineHealthError, HealthLimits, check_health
@@ -160,7 +160,11 @@ class Simulation:
 
     def _run_compiled(self, n_steps: int) -> tuple[int, bool]:
         half_skin2 = (0.5 * self.skin) ** 2
-        done, stale = run_steps(n_steps, self.dt, half_skin2, *self.kernel_arrays(), self.law,
+        particles, pairs, walls = self.kernel_arrays()
+        warmup.compile_split((particles, pairs, self.law, self.params, self.dt),
+                             (particles, pairs, walls, self.law, self.params, self.gravity,
+                              self.damping, self.dt))
+        done, stale = run_steps(n_steps, self.dt, half_skin2, particles, pairs, walls, self.law,
                                 self.params, self.gravity, self.damping)
         self.step_count += done
         return done, stale
