@@ -19,14 +19,17 @@ import pickle
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import numba
 
+from .. import jit
 from .forces import pair_forces
 from .integrate import advance_particles
 
 SWITCH = "PCDEM_COMPILE_SPLIT"
+POLL_S = 0.05
 _tried = False  # once per process: after the first call the kernels are compiled or cached
 
 
@@ -70,18 +73,17 @@ def compile_split(pair_args: tuple, particle_args: tuple) -> None:
                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
             pair_forces.compile(tuple(numba.typeof(a) for a in pair_args))
+            while child.poll() is None:  # polled, not waited on: an interruption gets through
+                time.sleep(POLL_S)
         except BaseException:
             child.kill()
-            raise
-        finally:
             child.wait()
+            raise
     finally:
         os.unlink(f.name)
 
 
 def _main(path: str) -> None:
-    from .. import jit
-
     jit.prepare()
     with open(path, "rb") as f:
         advance_particles.compile(pickle.load(f))

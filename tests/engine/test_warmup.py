@@ -1,7 +1,7 @@
 """The cold start split over two processes: the child is started only where it can help, it is
-handed the per-particle kernel's argument types, and (slow) a cold run with the split loads
-that kernel from the cache the child wrote and moves the particles bit for bit as a cold run
-without it."""
+handed the per-particle kernel's argument types and stopped when this process is interrupted,
+and (slow) a cold run with the split loads that kernel from the cache the child wrote and
+moves the particles bit for bit as a cold run without it."""
 
 import json
 import os
@@ -23,21 +23,25 @@ class _Child:
     """Stands in for the compiling child: records its command and the types it was handed."""
 
     started: list = []
+    killed: list = []
 
     def __init__(self, command, **kwargs):
         with open(command[-1], "rb") as f:
             _Child.started.append((command, pickle.load(f), kwargs["env"]))
 
+    def poll(self):
+        return 0
+
     def wait(self):
         return 0
 
     def kill(self):
-        pass
+        _Child.killed.append(self)
 
 
 @pytest.fixture
 def fake(monkeypatch):
-    _Child.started = []
+    _Child.started, _Child.killed = [], []
     compiled = []
     monkeypatch.setattr(warmup, "_tried", False)
     monkeypatch.setattr(warmup.subprocess, "Popen", _Child)
@@ -73,6 +77,19 @@ def test_a_cold_cache_hands_the_child_the_particle_kernels_types_once(fake, monk
     assert env["PYTHONPATH"].split(os.pathsep)[0] == str(ROOT)
     assert fake == [tuple(numba.typeof(a) for a in ARGS)]
     assert not os.path.exists(command[-1])  # the types' file is removed
+
+
+def test_an_interruption_while_compiling_stops_the_child(fake, monkeypatch):
+    monkeypatch.setattr(warmup, "_cold", lambda: True)
+    monkeypatch.setattr(warmup, "_cores", lambda: 2)
+
+    def interrupted(signature):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(warmup.pair_forces, "compile", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        warmup.compile_split(ARGS, ARGS)
+    assert len(_Child.killed) == 1
 
 
 _COLD_RUN = """
