@@ -74,7 +74,8 @@ def test_a_cold_cache_hands_the_child_the_particle_kernels_types_once(fake, monk
     command, signature, env = _Child.started[0]
     assert command[1:3] == ["-m", "pcdem_cli.engine.warmup"]
     assert signature == tuple(numba.typeof(a) for a in particle_args)
-    assert env["PYTHONPATH"].split(os.pathsep)[0] == str(ROOT)
+    package_root = Path(warmup.__file__).resolve().parents[2]  # wherever pcdem is imported from
+    assert env["PYTHONPATH"].split(os.pathsep)[0] == str(package_root)
     assert fake == [tuple(numba.typeof(a) for a in ARGS)]
     assert not os.path.exists(command[-1])  # the types' file is removed
 
