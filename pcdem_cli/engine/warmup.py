@@ -8,10 +8,12 @@ run's argument types, and writes it to the on-disk cache, while this process com
 ``pair_forces``; the time loop then loads the first from the cache. Only the time changes:
 each kernel is the same machine code, compiled by the same Numba from the same source.
 
-Where it cannot help it does nothing: a warm cache (the index of ``advance_particles``
-exists), no on-disk cache, a single core, or ``PCDEM_COMPILE_SPLIT=0`` in the environment
-(the switch the paired benchmark and the test use). A child that fails costs nothing but its
-time: this process then compiles the kernel itself, as without the child.
+Where it cannot help, or could be wrong, it does nothing: a warm cache (the index of
+``advance_particles`` exists), no on-disk cache, a single core, a law or effect registered at
+run time (the child, which registers nothing, would compile the package's own laws under the
+same cache index, and this process would load that kernel), or ``PCDEM_COMPILE_SPLIT=0`` in
+the environment (the switch the paired benchmark and the test use). A child that fails costs
+nothing but its time: this process then compiles the kernel itself, as without the child.
 """
 
 import os
@@ -25,6 +27,8 @@ from pathlib import Path
 import numba
 
 from .. import jit
+from ..laws import registry
+from ..laws.effects import registry as effect_registry
 from .forces import pair_forces
 from .integrate import advance_particles
 
@@ -37,6 +41,13 @@ def _cold() -> bool:
     cache = getattr(advance_particles, "_cache", None)
     index = getattr(getattr(cache, "_cache_file", None), "_index_path", None)
     return index is not None and not os.path.exists(index)
+
+
+def _built_in() -> bool:
+    """Whether this process compiles only the package's own laws and effects, as the child
+    does: a registered toy or research law changes the kernel but not its source file."""
+    return (registry.LAWS == registry.BUILT_IN
+            and effect_registry.EFFECTS == effect_registry.BUILT_IN)
 
 
 def _cores() -> int:
@@ -63,7 +74,8 @@ def compile_split(pair_args: tuple, particle_args: tuple) -> None:
     if _tried:
         return
     _tried = True
-    if os.environ.get(SWITCH, "1") == "0" or not (_cold() and _cores() >= 2):
+    switched_off = os.environ.get(SWITCH, "1") == "0"
+    if switched_off or not (_cold() and _cores() >= 2 and _built_in()):
         return
     signature = tuple(numba.typeof(a) for a in particle_args)
     with tempfile.NamedTemporaryFile(suffix=".pkl", delete=False) as f:

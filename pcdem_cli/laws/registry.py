@@ -19,6 +19,8 @@ from .contract import check_law, check_registry
 #: the registry: the laws pcdem knows, by ``contact.law`` name
 LAWS: tuple[ModuleType, ...] = (burger, kelvin_voigt, hooke)
 check_registry(LAWS, check_law)
+#: the package's own laws: what a process that registers nothing compiles
+BUILT_IN = LAWS
 
 
 def register(module: ModuleType) -> None:

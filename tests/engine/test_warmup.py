@@ -64,6 +64,19 @@ def test_no_child_where_it_cannot_help(fake, monkeypatch, cold, cores, switch):
     assert _Child.started == [] and fake == []
 
 
+def test_no_child_when_a_law_or_effect_was_registered_at_run_time(fake, monkeypatch):
+    # the child registers nothing: it would compile the package's own laws under the same
+    # cache index, and this process would load a kernel without the registered one
+    monkeypatch.setattr(warmup, "_cold", lambda: True)
+    monkeypatch.setattr(warmup, "_cores", lambda: 2)
+    for table, name in ((warmup.registry, "LAWS"), (warmup.effect_registry, "EFFECTS")):
+        with monkeypatch.context() as m:
+            m.setattr(table, name, (*getattr(table, name), object()))
+            warmup._tried = False
+            warmup.compile_split(ARGS, ARGS)
+    assert _Child.started == [] and fake == []
+
+
 def test_a_cold_cache_hands_the_child_the_particle_kernels_types_once(fake, monkeypatch):
     monkeypatch.setattr(warmup, "_cold", lambda: True)
     monkeypatch.setattr(warmup, "_cores", lambda: 2)

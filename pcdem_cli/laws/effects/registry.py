@@ -39,6 +39,8 @@ EFFECTS: tuple[ModuleType, ...] = (normal_dashpot, paste_yield, shear_thinning, 
                                    wall_adhesion, lubrication, film_yield, layer_bearing,
                                    herschel_bulkley, wall_friction, rolling_resistance)
 check_registry(EFFECTS, check_effect)
+#: the package's own effects: what a process that registers nothing compiles
+BUILT_IN = EFFECTS
 HEADER = 2  # floats per effect in the header: parameter offset, history offset
 
 
