@@ -50,6 +50,19 @@ def cap_magnitude(fx, fy, fz, limit):
 
 
 @njit(cache=True)
+def spring_slider(hist, at, k, dsx, dsy, dsz, limit, nx, ny, nz):
+    """One step of a stored tangential spring with a slider, for the effects that keep one
+    (steps 1, 2 and 4 above): the vector in ``hist[at:at + 3]`` turned into the plane normal to
+    n, loaded by −k·Δs, capped at ``limit``, stored back and returned."""
+    sx, sy, sz = rotate_into_plane(hist[at], hist[at + 1], hist[at + 2], nx, ny, nz)
+    sx, sy, sz = cap_magnitude(sx - k * dsx, sy - k * dsy, sz - k * dsz, limit)
+    hist[at] = sx
+    hist[at + 1] = sy
+    hist[at + 2] = sz
+    return sx, sy, sz
+
+
+@njit(cache=True)
 def bingham_hooke(fx, fy, fz, k_t, eta_t, f_yield, dt, dsx, dsy, dsz):
     """One step of a spring k_t in series with a Bingham element (slider F_y ∥ dashpot η_t).
 

@@ -53,7 +53,7 @@ from pcdem_cli.laws.effects import common
 from pcdem_cli.laws.effects.common import yield_element
 from pcdem_cli.laws.effects.film_yield import MAX_YIELD_STRESS_PA
 from pcdem_cli.laws.effects.fitting import FittedField, Fitting
-from pcdem_cli.laws.tangential import cap_magnitude, rotate_into_plane
+from pcdem_cli.laws.tangential import spring_slider
 from pcdem_cli.schema import NonNegative, Positive, StrictModel
 
 NAME = "layer_bearing"
@@ -138,10 +138,6 @@ def apply(c, f, params, hist):
     held = yield_element(hist[0], limit, params[_DELTA], c.u_dot, c.dt, k_max)
     hist[0] = held
     shear = params[_SHEAR] * params[_TAU] * area + params[_MU] * max(fn + held, 0.0)
-    sx, sy, sz = rotate_into_plane(hist[1], hist[2], hist[3], c.nx, c.ny, c.nz)
     k_t = min(shear / params[_DELTA], k_max)
-    sx, sy, sz = cap_magnitude(sx - k_t * c.dsx, sy - k_t * c.dsy, sz - k_t * c.dsz, shear)
-    hist[1] = sx
-    hist[2] = sy
-    hist[3] = sz
+    sx, sy, sz = spring_slider(hist, 1, k_t, c.dsx, c.dsy, c.dsz, shear, c.nx, c.ny, c.nz)
     return fn + held, ftx + sx, fty + sy, ftz + sz, mx, my, mz

@@ -20,7 +20,7 @@ from pydantic import Field
 
 from pcdem_cli.laws.effects.fitting import FittedField, Fitting
 from pcdem_cli.laws.geometry import paste_overlap_volume
-from pcdem_cli.laws.tangential import cap_magnitude, rotate_into_plane
+from pcdem_cli.laws.tangential import spring_slider
 from pcdem_cli.schema import NonNegative, Positive, StrictModel
 
 NAME = "wall_adhesion"
@@ -64,10 +64,6 @@ def apply(c, f, params, hist):
         return f
     v_u = paste_overlap_volume(c.u, c.r_i, c.t_i, c.r_j, c.t_j, c.wall)
     k_s = params[0] * v_u / params[2]
-    sx, sy, sz = rotate_into_plane(hist[0], hist[1], hist[2], c.nx, c.ny, c.nz)
-    sx, sy, sz = cap_magnitude(sx - k_s * c.dsx, sy - k_s * c.dsy, sz - k_s * c.dsz,
-                               params[0] * v_u)
-    hist[0] = sx
-    hist[1] = sy
-    hist[2] = sz
+    sx, sy, sz = spring_slider(hist, 0, k_s, c.dsx, c.dsy, c.dsz, params[0] * v_u,
+                               c.nx, c.ny, c.nz)
     return fn - params[1] * v_u, ftx + sx, fty + sy, ftz + sz, mx, my, mz

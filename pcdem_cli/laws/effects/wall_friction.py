@@ -31,7 +31,7 @@ from numba import njit
 from pydantic import Field
 
 from pcdem_cli.laws.effects import common
-from pcdem_cli.laws.tangential import cap_magnitude, rotate_into_plane
+from pcdem_cli.laws.tangential import spring_slider
 from pcdem_cli.schema import NonNegative, Positive, StrictModel
 
 NAME = "wall_friction"
@@ -85,9 +85,5 @@ def apply(c, f, params, hist):
         return f
     limit = params[_MU] * max(fn, 0.0)
     k_t = min(limit / params[_DELTA], c.m_eff * params[_CAP])
-    sx, sy, sz = rotate_into_plane(hist[0], hist[1], hist[2], c.nx, c.ny, c.nz)
-    sx, sy, sz = cap_magnitude(sx - k_t * c.dsx, sy - k_t * c.dsy, sz - k_t * c.dsz, limit)
-    hist[0] = sx
-    hist[1] = sy
-    hist[2] = sz
+    sx, sy, sz = spring_slider(hist, 0, k_t, c.dsx, c.dsy, c.dsz, limit, c.nx, c.ny, c.nz)
     return fn, sx, sy, sz, mx, my, mz
