@@ -13,6 +13,7 @@ read the list once, and a law registered later is refused by them with that mess
 
 from types import ModuleType
 
+from ..jit import use_own_cache
 from . import burger, hooke, kelvin_voigt
 from .contract import check_law, check_registry
 
@@ -28,6 +29,7 @@ def register(module: ModuleType) -> None:
     global LAWS
     check_registry((*LAWS, module), check_law)
     LAWS = (*LAWS, module)
+    use_own_cache(module)  # its kernels differ from a plain process's: jit/cache_guard.py
 
 
 def names() -> tuple[str, ...]:

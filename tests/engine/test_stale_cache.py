@@ -30,3 +30,45 @@ def test_a_changed_source_clears_the_guarded_caches_only(tmp_path, monkeypatch):
     (guarded[1] / "kernel-2.py311.nbi").write_text("")
     jit.drop_stale_cache()
     assert (guarded[1] / "kernel-2.py311.nbi").exists()
+
+
+def _isolated(monkeypatch, cache):
+    """This process's registrations and cache setting, restored after the test."""
+    monkeypatch.setattr(jit, "_registered", [])
+    monkeypatch.setattr(jit, "_own_cache", {})
+    monkeypatch.setattr(numba.config, "CACHE_DIR", str(cache))
+
+
+def test_a_registering_process_caches_in_a_folder_of_its_registrations(tmp_path, monkeypatch):
+    from tests.laws.toys import toy_pull, toy_spring
+
+    _isolated(monkeypatch, tmp_path)
+    jit.use_own_cache(toy_spring)
+    law_only = Path(numba.config.CACHE_DIR)
+    assert law_only.parent == tmp_path and law_only.name.startswith("registered_")
+    jit.use_own_cache(toy_pull)  # a second registration: a folder beside the first, not in it
+    both = Path(numba.config.CACHE_DIR)
+    assert both.parent == tmp_path and both != law_only
+    # the name is the registered sources': the same registrations find the same folder
+    assert jit.own_cache_folder([toy_spring, toy_pull]) == both
+    assert jit.own_cache_folder([toy_pull, toy_spring]) != both
+
+
+def test_the_folder_survives_numba_rereading_the_environment(tmp_path, monkeypatch):
+    from tests.laws.toys import toy_spring
+
+    _isolated(monkeypatch, tmp_path)
+    jit.use_own_cache(toy_spring)
+    folder = numba.config.CACHE_DIR
+    # a NUMBA_ variable changed after the registration (``prepare`` sets the threading order):
+    # the next compile re-reads the environment, which has no NUMBA_CACHE_DIR of this folder
+    monkeypatch.setenv("NUMBA_PCDEM_TEST_CHANGE", "1")
+    jit.keep_own_cache()
+    numba.core.config.reload_config()  # what the compiler does first
+    assert numba.config.CACHE_DIR == folder
+
+
+def test_a_plain_process_keeps_its_cache(tmp_path, monkeypatch):
+    _isolated(monkeypatch, tmp_path)
+    jit.keep_own_cache()
+    assert numba.config.CACHE_DIR == str(tmp_path)

@@ -1,8 +1,9 @@
 """The recipes of docs/engine.md ("Adding a law") and docs/laws.md ("Adding an effect"), followed
 once: a toy law and a toy effect (tests/laws/toys/) are registered, selected by a config, run
 through the engine (a pair and a wall contact) and the single-contact driver, and give their
-closed forms. It happens in a separate process with its own Numba cache, so the package's
-registries and compiled cache never see the toys ("removed" is the process ending)."""
+closed forms. It happens in a separate process with a Numba cache of the test's own, warmed
+first by a plain process, so the package's registries and compiled cache never see the toys
+("removed" is the process ending), and the toys' process must not load the plain kernels."""
 
 import json
 import os
@@ -73,14 +74,32 @@ SCRIPT = textwrap.dedent(f"""
 SLOW = pytest.mark.slow
 
 
-@pytest.fixture(scope="module")
-def toy_run(tmp_path_factory):
-    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path_factory.mktemp("numba_cache")),
-           "PYTHONPATH": str(ROOT)}
-    done = subprocess.run([sys.executable, "-c", SCRIPT], cwd=ROOT, env=env,
+#: a plain process's single-contact run: it leaves the contact force in the shared cache
+PLAIN = textwrap.dedent(f"""
+    import numpy as np
+    from pcdem_cli.config.contact import ContactConfig
+    from pcdem_cli.laws.driver import Pair, run_overlap_history
+    cfg = ContactConfig.model_validate({{"law": "hooke", "scaling_K": {K}}})
+    run_overlap_history(cfg, Pair({RADIUS}, 0.0, {RADIUS}, 0.0), np.linspace(0.0, 1.0, 5),
+                        np.linspace(-{OVERLAP}, {OVERLAP}, 5))
+""")
+
+
+def _python(script, env):
+    done = subprocess.run([sys.executable, "-c", script], cwd=ROOT, env=env,
                           capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-3000:]
-    return json.loads(done.stdout.strip().splitlines()[-1])
+    return done.stdout
+
+
+@pytest.fixture(scope="module")
+def toy_run(tmp_path_factory):
+    """The toys' process, in a cache that a plain process has warmed first: a registration
+    must not load the plain process's kernels (jit/cache_guard.py, ``use_own_cache``)."""
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path_factory.mktemp("numba_cache")),
+           "PYTHONPATH": str(ROOT)}
+    _python(PLAIN, env)
+    return json.loads(_python(SCRIPT, env).strip().splitlines()[-1])
 
 
 @SLOW

@@ -16,6 +16,7 @@ from types import ModuleType
 
 import numpy as np
 
+from ...jit import use_own_cache
 from ..contract import check_effect, check_registry
 from . import (
     capillary,
@@ -49,6 +50,7 @@ def register(module: ModuleType) -> None:
     global EFFECTS
     check_registry((*EFFECTS, module), check_effect)
     EFFECTS = (*EFFECTS, module)
+    use_own_cache(module)  # its kernels differ from a plain process's: jit/cache_guard.py
 
 
 def effect_names() -> tuple[str, ...]:
