@@ -183,9 +183,9 @@ def test_a_meniscus_hidden_in_independent_data_is_named_beside_the_film(gamma, s
     """The squeeze-flow reference with its own meniscus (Willett's form, written in the
     reference model, not pcdem's effect): the Bingham film and the meniscus are named, γ
     within 20 %, and every speed is then fitted with R² ≥ 0.95. Where each mapping falls short
-    (docs/diagnose.md): with the layers sized to the bridge's volume γ = 0.065 N/m is fitted
-    30 % low; with the layers to the rupture what 0.03 N/m leaves beside the film is under the
-    naming rule's floor."""
+    (docs/diagnose.md): with the layers sized to the bridge's volume γ = 0.065 N/m is not
+    named (a Herschel-Bulkley film's index takes part of it); with the layers to the rupture
+    what 0.03 N/m leaves beside the film is under the naming rule's floor."""
     data = make_reference(ReferenceRecipe(surface_tension_N_per_m=gamma))
     d = diagnose_shyshko(data, starts=INDEPENDENT_STARTS, setup=setup)
     _bingham_film(d)
