@@ -1,5 +1,5 @@
-"""Shared fixtures: paths to the shipped configs, a helper to write small YAML files, and the
-command line run through its console entry point."""
+"""Shared fixtures: paths to the shipped configs, a helper to write small YAML files, the
+command line run through its console entry point, and a registration's cache undone."""
 
 import sys
 from pathlib import Path
@@ -16,6 +16,19 @@ def pytest_sessionstart(session):
     from pcdem_cli import jit
 
     jit.prepare()
+
+
+@pytest.fixture
+def registration_cache(monkeypatch):
+    """For a test that registers a law or an effect in this process: the cache folder a
+    registration gives the process (``jit.cache_guard.use_own_cache``) is undone after it."""
+    import numba
+
+    from pcdem_cli.jit import cache_guard
+
+    monkeypatch.setattr(cache_guard, "_registered", [])
+    monkeypatch.setattr(cache_guard, "_own_cache", {})
+    monkeypatch.setattr(numba.config, "CACHE_DIR", numba.config.CACHE_DIR)
 
 
 @pytest.fixture

@@ -32,17 +32,11 @@ def test_a_changed_source_clears_the_guarded_caches_only(tmp_path, monkeypatch):
     assert (guarded[1] / "kernel-2.py311.nbi").exists()
 
 
-def _isolated(monkeypatch, cache):
-    """This process's registrations and cache setting, restored after the test."""
-    monkeypatch.setattr(jit, "_registered", [])
-    monkeypatch.setattr(jit, "_own_cache", {})
-    monkeypatch.setattr(numba.config, "CACHE_DIR", str(cache))
-
-
-def test_a_registering_process_caches_in_a_folder_of_its_registrations(tmp_path, monkeypatch):
+def test_a_registering_process_caches_in_a_folder_of_its_registrations(
+        tmp_path, monkeypatch, registration_cache):
     from tests.laws.toys import toy_pull, toy_spring
 
-    _isolated(monkeypatch, tmp_path)
+    monkeypatch.setattr(numba.config, "CACHE_DIR", str(tmp_path))
     jit.use_own_cache(toy_spring)
     law_only = Path(numba.config.CACHE_DIR)
     assert law_only.parent == tmp_path and law_only.name.startswith("registered_")
@@ -54,10 +48,11 @@ def test_a_registering_process_caches_in_a_folder_of_its_registrations(tmp_path,
     assert jit.own_cache_folder([toy_pull, toy_spring]) != both
 
 
-def test_the_folder_survives_numba_rereading_the_environment(tmp_path, monkeypatch):
+def test_the_folder_survives_numba_rereading_the_environment(tmp_path, monkeypatch,
+                                                             registration_cache):
     from tests.laws.toys import toy_spring
 
-    _isolated(monkeypatch, tmp_path)
+    monkeypatch.setattr(numba.config, "CACHE_DIR", str(tmp_path))
     jit.use_own_cache(toy_spring)
     folder = numba.config.CACHE_DIR
     # a NUMBA_ variable changed after the registration (``prepare`` sets the threading order):
@@ -68,7 +63,7 @@ def test_the_folder_survives_numba_rereading_the_environment(tmp_path, monkeypat
     assert numba.config.CACHE_DIR == folder
 
 
-def test_a_plain_process_keeps_its_cache(tmp_path, monkeypatch):
-    _isolated(monkeypatch, tmp_path)
+def test_a_plain_process_keeps_its_cache(tmp_path, monkeypatch, registration_cache):
+    monkeypatch.setattr(numba.config, "CACHE_DIR", str(tmp_path))
     jit.keep_own_cache()
     assert numba.config.CACHE_DIR == str(tmp_path)

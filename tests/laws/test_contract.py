@@ -127,7 +127,8 @@ def test_an_effect_declares_its_fitting_ranges_for_each_experiment(monkeypatch, 
         effect_registry.register(_module(toy_pull, FITTING=fitting))
 
 
-def test_a_registered_effect_is_a_candidate_with_its_declared_ranges(monkeypatch):
+def test_a_registered_effect_is_a_candidate_with_its_declared_ranges(monkeypatch,
+                                                                   registration_cache):
     from pcdem_cli.diagnose.candidates import SPECIMEN, TWO_SPHERE, specimen_candidates
 
     monkeypatch.setattr(effect_registry, "EFFECTS", effect_registry.EFFECTS)
@@ -142,7 +143,8 @@ def test_a_registered_effect_is_a_candidate_with_its_declared_ranges(monkeypatch
                                     if experiment in e.APPLIES_TO]
 
 
-def test_a_law_registered_after_the_kernels_were_built_is_refused_by_them(monkeypatch):
+def test_a_law_registered_after_the_kernels_were_built_is_refused_by_them(monkeypatch,
+                                                                         registration_cache):
     check_law(toy_spring)
     monkeypatch.setattr(registry, "LAWS", registry.LAWS)
     registry.register(toy_spring)
