@@ -14,6 +14,7 @@ that registers moves its cache to a folder of its own (``use_own_cache``), named
 package's sources and the registered modules' sources.
 """
 
+import functools
 import hashlib
 import os
 import tempfile
@@ -43,6 +44,13 @@ def _package() -> Path:
     return Path(os.path.abspath(__file__)).parent.parent
 
 
+@functools.cache
+def _package_fingerprint() -> str:
+    """The fingerprint of the sources the kernels call into, read once per process (the
+    guard and a registration's folder both need it)."""
+    return _sources_fingerprint([_package() / folder for folder in _FINGERPRINTED])
+
+
 def _cache_folder(source_folder: Path) -> Path:
     """Where Numba keeps the cache of a source folder: beside it, or under NUMBA_CACHE_DIR in a
     folder named as Numba names it (the folder's name and the SHA-1 of its path)."""
@@ -68,7 +76,7 @@ def drop_stale_cache() -> None:
     engine = package / "engine"
     cache = _cache_folder(engine)
     stamp = cache / "engine_sources.sha256"
-    fingerprint = _sources_fingerprint([package / folder for folder in _FINGERPRINTED])
+    fingerprint = _package_fingerprint()
     try:
         if stamp.exists() and stamp.read_text() == fingerprint:
             return
@@ -102,8 +110,7 @@ def own_cache_folder(modules) -> Path:
     NUMBA_CACHE_DIR if there is one, else beside the package's sources (a temporary folder if
     those cannot be written). Its name changes with any package or registered source, so it
     never holds kernels of other sources and needs no stamp."""
-    digest = hashlib.sha256(_sources_fingerprint(
-        [_package() / folder for folder in _FINGERPRINTED]).encode())
+    digest = hashlib.sha256(_package_fingerprint().encode())
     for module in modules:
         digest.update(_module_source(module))
     name = f"registered_{digest.hexdigest()[:16]}"
