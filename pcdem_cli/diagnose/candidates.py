@@ -105,18 +105,26 @@ RICHER = {
 #: the effects that are some effect's richer form
 RICHER_FORMS = frozenset(form for form, _ in RICHER.values())
 
-#: pairs of special cases that together are their richer form at its default shape, and the
-#: pair's values ({effect: fields}) as that form's fields: a yield film and a squeeze film
-#: named together are the Bingham film, the Herschel-Bulkley film at n = 1. The patch guard
-#: (``shyshko``) starts the form from the pair's values and keeps the pair unless the form,
-#: its shape free, also passes the naming rule against it (measured: put in its place at
-#: once, the film took n = 1.12 and with it part of a 0.03 N/m meniscus, then not named).
+#: pairs of special cases that together are their richer form at its default shape: the
+#: pair's values ({effect: fields}) as that form's fields, and back (the form's values at
+#: n = 1 as the pair's). A yield film and a squeeze film named together are the Bingham film,
+#: the Herschel-Bulkley film at n = 1. The patch guard (``shyshko``) starts the form from the
+#: pair's values and keeps the pair unless the form, its shape free, also passes the naming
+#: rule against it (measured: put in its place at once, the film took n = 1.12 and with it
+#: part of a 0.03 N/m meniscus, then not named), the pair refitted from the form's optimum
+#: too (so the form cannot win by an optimum of the pair's own that the pair's fit missed).
 PARTS = {
-    frozenset(("film_yield", "lubrication")): lambda v: {
-        "consistency_Pa_s_n": v["lubrication"]["viscosity_Pa_s"], "flow_index": 1.0,
-        "yield_stress_Pa": v["film_yield"]["yield_stress_Pa"],
-        "min_gap_m": v["lubrication"]["min_gap_m"],
-        "yield_displacement_m": v["film_yield"]["yield_displacement_m"]},
+    frozenset(("film_yield", "lubrication")): (
+        lambda v: {
+            "consistency_Pa_s_n": v["lubrication"]["viscosity_Pa_s"], "flow_index": 1.0,
+            "yield_stress_Pa": v["film_yield"]["yield_stress_Pa"],
+            "min_gap_m": v["lubrication"]["min_gap_m"],
+            "yield_displacement_m": v["film_yield"]["yield_displacement_m"]},
+        lambda f: {
+            "lubrication": {"viscosity_Pa_s": f["consistency_Pa_s_n"],
+                            "min_gap_m": f["min_gap_m"]},
+            "film_yield": {"yield_stress_Pa": f["yield_stress_Pa"],
+                           "yield_displacement_m": f["yield_displacement_m"]}}),
 }
 
 

@@ -61,7 +61,7 @@ def summary(d: Diagnosis, data_label: str) -> dict:
         "effects_with_named_effects": d.final.effects,
         "rules": {"min_bic_drop": select.MIN_BIC_DROP,
                   "max_heldout_ratio": select.MAX_HELDOUT_RATIO,
-                  "min_gap_over_noise": select.MIN_GAP_OVER_NOISE},
+                  "min_gap_over_noise": select.MIN_GAP_OVER_NOISE_CONTACT},
         "mapping": d.setup.describe(),
         "versions": versions(),
     }
@@ -208,8 +208,8 @@ def report(d: Diagnosis, data_label: str) -> str:
               "Gap: rms residual / peak force, averaged over the curves. A candidate is named "
               f"only if its BIC on the fit data drops by more than {select.MIN_BIC_DROP:g}, "
               f"its held-out gap is at most {select.MAX_HELDOUT_RATIO:g} of the current model's, "
-              f"and that gap exceeds {select.MIN_GAP_OVER_NOISE:g} × the noise; each named "
-              "effect is added to the model and the remaining candidates are tried again on "
+              f"and that gap exceeds {select.MIN_GAP_OVER_NOISE_CONTACT:g} × the noise; each "
+              "named effect is added to the model and the remaining candidates are tried again on "
               "what is left.", "",
               "![candidates](candidates.png)", "", "## Effects named, one by one", ""]
     lines += sequence_lines(d)
@@ -234,7 +234,8 @@ def sequence_lines(d: Diagnosis) -> list[str]:
            + "; ".join(f"{r['effect']}: {r['decision']}" for r in last) + ")")
     if not d.named_effects:
         lines.append(("No candidate explains the gap"
-                      if select.gap_to_explain(d.gap_before, d.noise) else
+                      if select.gap_to_explain(d.gap_before, d.noise,
+                                               select.MIN_GAP_OVER_NOISE_CONTACT) else
                       "The law alone fits within the noise: no effect is needed")
                      + f" (held-out gap {d.gap_before:.4f}, noise {d.noise:.4f}); {why}.")
         return lines

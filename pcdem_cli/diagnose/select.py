@@ -7,8 +7,9 @@ parameters and the effect's together) and scored on the held-out ones. It is nam
 1. on the fit curves it beats "no effect" by more than its extra parameters buy: the Bayesian
    information criterion n·ln(SS/n) + k·ln(n) drops by more than ``MIN_BIC_DROP``;
 2. on the held-out curves its gap is at most ``MAX_HELDOUT_RATIO`` of the no-effect gap; and
-3. there is a gap to explain: the no-effect held-out gap exceeds ``MIN_GAP_OVER_NOISE`` × the
-   noise level.
+3. there is a gap to explain: the no-effect held-out gap exceeds a floor × the noise level
+   (``MIN_GAP_OVER_NOISE`` for specimens, ``MIN_GAP_OVER_NOISE_CONTACT`` for the two-sphere
+   curves, whose noise is estimated more closely).
 
 Among the candidates that pass, the smallest held-out gap wins (within 2 %: fewer parameters).
 Otherwise no single candidate explains the gap and none is named.
@@ -23,7 +24,16 @@ CANDIDATE_KEYS = ("effect", "params", "gap_fit_before", "gap_fit_after", "gap_he
                   "gap_heldout_after", "score", "decision")
 MIN_BIC_DROP = 10.0  # "very strong" evidence on the usual scale
 MAX_HELDOUT_RATIO = 0.9
+#: the third rule's floor at the specimen level, where the noise is the scatter between seeds
+#: (two specimens per half: an estimate good to tens of per cent)
 MIN_GAP_OVER_NOISE = 1.5
+#: the floor at the contact level, where the noise is estimated from each curve's 300 samples
+#: (``disagreement.noise_sigma``): the true model's held-out gap over that estimate is
+#: 0.982 ± 0.037 over 400 noise seeds of the reference, at most 1.088
+#: (benchmarks/noise_floor.py); 1.2, a round figure, is 5.9 of those deviations above the
+#: mean. At 1.5 a misfit as large as the noise itself (1.45 times the noise in all) was left
+#: unexplained (measured: a 0.05 N/m meniscus beside the films, docs/diagnose.md).
+MIN_GAP_OVER_NOISE_CONTACT = 1.2
 TIE = 0.02
 #: "explains the same gap": a held-out gap at most this share above another's (the patch
 #: guard of the contact-level diagnosis)
@@ -49,17 +59,18 @@ def bic(cost: float, n: int, k: int) -> float:
     return n * math.log(2.0 * cost / n) + k * math.log(n)
 
 
-def gap_to_explain(gap_heldout: float, noise: float) -> bool:
-    """The third rule: a held-out gap beyond ``MIN_GAP_OVER_NOISE`` × the noise."""
-    return gap_heldout > MIN_GAP_OVER_NOISE * noise
+def gap_to_explain(gap_heldout: float, noise: float, floor: float = MIN_GAP_OVER_NOISE) -> bool:
+    """The third rule: a held-out gap beyond ``floor`` × the noise (the level's floor)."""
+    return gap_heldout > floor * noise
 
 
-def decide(rows: list[dict], base_bic: float, base_gap_heldout: float, noise: float):
+def decide(rows: list[dict], base_bic: float, base_gap_heldout: float, noise: float,
+           floor: float = MIN_GAP_OVER_NOISE):
     """Mark each candidate row with ``passes`` and ``decision``; return the named effect."""
     for row in rows:
         checks = {"bic": row["bic"] - base_bic < -MIN_BIC_DROP,
                   "heldout": row["gap_heldout_after"] <= MAX_HELDOUT_RATIO * base_gap_heldout,
-                  "gap_to_explain": gap_to_explain(base_gap_heldout, noise)}
+                  "gap_to_explain": gap_to_explain(base_gap_heldout, noise, floor)}
         row["passes"] = all(checks.values())
         failed = [k for k, ok in checks.items() if not ok]
         row["decision"] = "passes" if row["passes"] else "rejected: " + ", ".join(

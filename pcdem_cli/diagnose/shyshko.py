@@ -13,8 +13,10 @@
    Herschel-Bulkley film) is refitted in that form in its place. If the richer form explains
    the same held-out gap (within ``select.SAME_GAP`` of the two effects'), the second effect
    only patched the first one's shape: the richer form is named instead, and the report says
-   so. Effects a named richer form contains are not offered again, nor the richer form of a
-   named effect beside it (the same film twice).
+   so. Two effects that together are the form (``candidates.PARTS``) are refitted from the
+   form's optimum first, and give way only if the form does better by the naming rule.
+   Effects a named richer form contains are not offered again, nor the richer form of a named
+   effect beside it (the same film twice).
 4. Report the sequence: each named effect with its values and the gaps before and after it.
 
 A round's candidate fits are independent: they run in worker processes (one per core; the
@@ -44,8 +46,16 @@ from .candidates import (
     redundant,
     two_sphere_candidates,
 )
-from .select import MAX_HELDOUT_RATIO, SAME_GAP, bic, decide, gap, named_step
-from .two_sphere_fit import JointFit, fit_base, fit_with, refit_from, without
+from .select import (
+    MAX_HELDOUT_RATIO,
+    MIN_GAP_OVER_NOISE_CONTACT,
+    SAME_GAP,
+    bic,
+    decide,
+    gap,
+    named_step,
+)
+from .two_sphere_fit import JointFit, fit_base, fit_effects, fit_with, refit_from, without
 
 
 @dataclass
@@ -174,7 +184,7 @@ def _judge(split: _Split, current: JointFit, cands, fits, models, noise: float):
                      "gap_fit_before": now_fit, "gap_fit_after": after_fit,
                      "gap_heldout_before": now_held, "gap_heldout_after": after_held,
                      "bic": bic(fit.cost, fit.n_samples, fit.n_params)})
-    named = decide(rows, now_bic, now_held, noise)
+    named = decide(rows, now_bic, now_held, noise, MIN_GAP_OVER_NOISE_CONTACT)
     for row in rows:
         row["score"] = row["bic"] - now_bic  # ΔBIC on the fit data (negative: better)
     rows.sort(key=lambda r: r["gap_heldout_after"])
@@ -196,13 +206,14 @@ def _groups(left) -> list[list]:
 def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, pool):
     """The richer form of an effect of ``current`` that explains the held-out gap of
     ``patched`` (``current`` with ``second`` added) as well, or None: (its fit, its model, the
-    effect it replaces, its held-out gap, the gap with ``second``). A first effect that is,
-    with ``second``, the richer form at its default shape (``candidates.PARTS``) gives way
-    only if the form, its shape free, shrinks the held-out gap as the naming rule asks of an
-    effect (``select.MAX_HELDOUT_RATIO``): the pair is that form already, whose fit starts
-    from the pair's values."""
+    effect it replaces, its held-out gap, the gap with ``second``); and the pair's fit. A first
+    effect that is, with ``second``, the richer form at its default shape
+    (``candidates.PARTS``) gives way only if the form, its shape free, shrinks the held-out
+    gap as the naming rule asks of an effect (``select.MAX_HELDOUT_RATIO``): the pair is that
+    form already, whose fit starts from the pair's values, and the pair is refitted from the
+    form's optimum before it is judged (the pair's fit is then that refit, if it is better)."""
     curves = [split.data.curves[s] for s in split.fit_s]
-    trials, bounds = {}, {}
+    trials, bounds, back = {}, {}, {}
     for first in current.effects:
         if first not in RICHER or RICHER[first][0] in current.effects:
             continue
@@ -213,19 +224,48 @@ def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, poo
         joint = PARTS.get(frozenset((first, second)))
         bounds[first] = 1.0 + SAME_GAP if joint is None else MAX_HELDOUT_RATIO
         if joint is not None:
-            start = joint({first: current.effects[first], second: patched.effects[second]})
+            to_form, back[first] = joint
+            start = to_form({first: current.effects[first], second: patched.effects[second]})
         args = (holding(TWO_SPHERE[richer], split.setup), without(current, first), curves,
                 split.setup, start)
         trials[first] = pool.submit(fit_with, *args) if pool else fit_with(*args)
-    with_second = split.gaps(split.model(patched))[1]
-    best = None
+    forms = {}
     for first, trial in trials.items():
         fit = trial.result() if pool else trial
         model = split.model(fit)
-        held = split.gaps(model)[1]
+        forms[first] = (fit, model, split.gaps(model)[1])
+    with_second = split.gaps(split.model(patched))[1]
+    for first, to_pair in back.items():
+        fit, _, held = forms[first]
+        if held <= bounds[first] * with_second:
+            patched = _pair_from_form(patched, fit, to_pair(fit.effects[RICHER[first][0]]),
+                                      curves, split.setup)
+    with_second = split.gaps(split.model(patched))[1]
+    best = None
+    for first, (fit, model, held) in forms.items():
         if held <= bounds[first] * with_second and (best is None or held < best[3]):
             best = (fit, model, first, held, with_second)
-    return best
+    return best, patched
+
+
+def _pair_from_form(pair: JointFit, form: JointFit, values: dict, curves, setup) -> JointFit:
+    """``pair`` refitted from the richer form's optimum (the law's values and the form's as
+    the pair's, ``values``), kept only if it is better."""
+    refit = fit_effects(pair.candidates, {**pair.effects, **values}, [form.burger], curves,
+                        setup)
+    return refit if refit.cost < pair.cost else pair
+
+
+def _refitted(row: dict, pair: JointFit, model, split: _Split) -> dict:
+    """The named candidate's row with the figures of its pair refitted from the richer form's
+    optimum (``_guard``)."""
+    now_bic = row["bic"] - row["score"]
+    fit_gap, held_gap = split.gaps(model)
+    row.update(params=pair.effects[row["effect"]], gap_fit_after=fit_gap,
+               gap_heldout_after=held_gap, bic=bic(pair.cost, pair.n_samples, pair.n_params))
+    row["score"] = row["bic"] - now_bic
+    row["decision"] = "named (refitted from the richer form's optimum, which does no better)"
+    return row
 
 
 def _guarded_step(step: dict, first: str, richer_fit: JointFit, model, current: JointFit,
@@ -290,7 +330,8 @@ def _diagnose(data, fit_speeds, starts, seed, setup, progress, candidates, pool)
                 break
         if named is None:
             break
-        guarded = _guard(split, current, fits[named], named, pool) if steps else None
+        guarded, pair = (_guard(split, current, fits[named], named, pool) if steps
+                         else (None, fits[named]))
         if guarded:
             richer_fit, model, first, held, with_second = guarded
             k = next(i for i, st in enumerate(steps) if st["effect"] == first)
@@ -303,9 +344,13 @@ def _diagnose(data, fit_speeds, starts, seed, setup, progress, candidates, pool)
                 dis.disagreement_map(data.curves, model))]
             left = [c for c in left if c.effect != steps[k]["effect"]]
         else:
-            current = fits[named]
-            misses = dis.describe(dis.disagreement_map(data.curves, round_models[named]))
-            steps.append(named_step(next(r for r in rows if r["effect"] == named), misses))
+            current, row = pair, next(r for r in rows if r["effect"] == named)
+            model = round_models[named]
+            if pair is not fits[named]:
+                model = split.model(pair)
+                row = _refitted(row, pair, model, split)
+            misses = dis.describe(dis.disagreement_map(data.curves, model))
+            steps.append(named_step(row, misses))
             left = [c for c in left if c.effect != named]
         left = [c for c in left if not redundant(c.effect, [st["effect"] for st in steps])]
     models["final"] = split.model(current)

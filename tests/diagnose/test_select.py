@@ -1,6 +1,17 @@
-"""The decision rule on candidate rows: the three checks and the tie."""
+"""The decision rule on candidate rows: the three checks, the tie, and each level's floor of
+the third rule (the contact level's against the spread of a true model's gap over the noise)."""
 
-from pcdem_cli.diagnose.select import TIE, decide
+import numpy as np
+
+from pcdem_cli.diagnose import disagreement as dis
+from pcdem_cli.diagnose.select import (
+    MIN_GAP_OVER_NOISE,
+    MIN_GAP_OVER_NOISE_CONTACT,
+    TIE,
+    decide,
+    gap,
+)
+from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
 
 
 def _rows(**gaps):
@@ -24,3 +35,27 @@ def test_within_the_tie_the_candidate_with_fewer_parameters_is_named():
     assert decide(rows, 0.0, 0.1, 0.001) == "lubrication"
     rows = _rows(lubrication=0.0100, herschel_bulkley=0.0100 / (1 + TIE) * 0.99)
     assert decide(rows, 0.0, 0.1, 0.001) == "herschel_bulkley"
+
+
+def test_each_level_judges_the_gap_to_explain_against_its_own_floor():
+    gap_over_noise = 0.5 * (MIN_GAP_OVER_NOISE_CONTACT + MIN_GAP_OVER_NOISE)
+    assert decide(_rows(lubrication=0.001), 0.0, gap_over_noise * 0.01, 0.01) is None
+    assert decide(_rows(lubrication=0.001), 0.0, gap_over_noise * 0.01, 0.01,
+                  MIN_GAP_OVER_NOISE_CONTACT) == "lubrication"
+
+
+def test_the_contact_floor_is_above_what_the_noise_alone_gives_the_true_model():
+    """The reference scored against itself without noise, on the default held-out speeds,
+    over the noise the diagnosis estimates: within the noise's spread of 1 (0.98 ± 0.04 over
+    400 seeds, benchmarks/noise_floor.py), never at the floor."""
+    clean = make_reference(ReferenceRecipe(noise_fraction=0.0, noise_floor_N=0.0))
+    held = (100.0, 50.0, 20.0)
+    ratios = []
+    for seed in range(20):
+        data = make_reference(ReferenceRecipe(seed=seed))
+        noise = np.mean([dis.noise_sigma(c.force_N) / np.abs(c.force_N).max()
+                         for c in data.curves.values()])
+        ratios.append(gap([data.curves[s] for s in held],
+                          [clean.curves[s].force_N for s in held]) / noise)
+    assert 0.85 < np.mean(ratios) < 1.1
+    assert max(ratios) < MIN_GAP_OVER_NOISE_CONTACT - 0.05

@@ -177,15 +177,16 @@ def test_the_candidates_fitted_in_parallel_give_the_same_result_bit_for_bit(refe
 
 @pytest.mark.slow  # 1-3 minutes each: four rounds of the forward selection
 @pytest.mark.parametrize("gamma, setup", [(0.03, TwoSphereSetup()), (0.05, TwoSphereSetup()),
-                                          (0.065, RUPTURE)],
-                         ids=["0.03-volume", "0.05-volume", "0.065-rupture"])
+                                          (0.05, RUPTURE), (0.065, RUPTURE)],
+                         ids=["0.03-volume", "0.05-volume", "0.05-rupture", "0.065-rupture"])
 def test_a_meniscus_hidden_in_independent_data_is_named_beside_the_film(gamma, setup):
     """The squeeze-flow reference with its own meniscus (Willett's form, written in the
     reference model, not pcdem's effect): the Bingham film and the meniscus are named, γ
     within 20 %, and every speed is then fitted with R² ≥ 0.95. Where each mapping falls short
     (docs/diagnose.md): with the layers sized to the bridge's volume γ = 0.065 N/m is not
     named (a Herschel-Bulkley film's index takes part of it); with the layers to the rupture
-    what 0.03 N/m leaves beside the film is under the naming rule's floor."""
+    what 0.03 N/m leaves beside the films (1.19 times the noise) is under the naming rule's
+    floor (1.2 times)."""
     data = make_reference(ReferenceRecipe(surface_tension_N_per_m=gamma))
     d = diagnose_shyshko(data, starts=INDEPENDENT_STARTS, setup=setup)
     _bingham_film(d)

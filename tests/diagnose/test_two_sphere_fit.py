@@ -8,6 +8,7 @@ from pcdem_cli.calibrate import burger_fit as bf
 from pcdem_cli.calibrate.shyshko import TABLE2
 from pcdem_cli.calibrate.two_sphere_setup import TwoSphereSetup
 from pcdem_cli.diagnose import two_sphere_fit as tsf
+from pcdem_cli.diagnose.candidates import PARTS
 from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
 
 
@@ -31,3 +32,13 @@ def test_a_fit_cut_at_its_budget_keeps_the_best_point_it_evaluated(monkeypatch, 
     assert cut.cost < _cost(x0, curves)  # it moved, downhill
     assert cut.cost > full.cost  # and stopped short of the optimum
     assert not np.array_equal(cut.x, full.x)
+
+
+def test_a_pair_and_its_richer_form_map_onto_each_other():
+    """``candidates.PARTS``: the pair's values as the form's at n = 1, and back."""
+    to_form, to_pair = PARTS[frozenset(("film_yield", "lubrication"))]
+    pair = {"lubrication": {"viscosity_Pa_s": 4.9, "min_gap_m": 5e-5},
+            "film_yield": {"yield_stress_Pa": 42.0, "yield_displacement_m": 2e-6}}
+    form = to_form(pair)
+    assert form["flow_index"] == 1.0
+    assert to_pair(form) == pair
