@@ -135,7 +135,7 @@ def plot_candidates(d, path: Path,
     fig, ax = plt.subplots(figsize=(6.4, 0.55 * len(rows) + 1.6), constrained_layout=True)
     y = np.arange(len(rows))
     ax.barh(y, [r["gap_heldout_after"] or 0.0 for r in rows],  # None: rejected early
-            color=["C2" if r["decision"] == "named" else "C0" if r["passes"] else "0.6"
+            color=["C2" if r["decision"].startswith("named") else "C0" if r["passes"] else "0.6"
                    for r in rows])
     ax.axvline(d.gap_before, color="C3", ls="--", label="no effect (held out)")
     ax.axvline(d.noise, color="k", ls=":", label="noise")

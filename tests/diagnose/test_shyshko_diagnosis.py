@@ -195,3 +195,18 @@ def test_a_meniscus_hidden_in_independent_data_is_named_beside_the_film(gamma, s
     assert fitted == pytest.approx(gamma, rel=0.2)
     for speed in d.data.speeds():
         assert d.r2["final"][speed] >= 0.95, speed
+
+
+@pytest.mark.slow  # about 1.5 minutes
+def test_the_guard_refits_the_two_films_from_the_richer_forms_optimum():
+    """The layers to the rupture, a 0.03 N/m meniscus: the squeeze film added to the yield
+    film stops at a poor optimum (held-out 0.0404), which the Herschel-Bulkley film beat with
+    n = 1.12 and part of the meniscus. Refitted from the form's optimum the pair does better
+    than the form, and is kept (docs/diagnose.md, step 7)."""
+    data = make_reference(ReferenceRecipe(surface_tension_N_per_m=0.03))
+    d = diagnose_shyshko(data, starts=INDEPENDENT_STARTS, setup=RUPTURE)
+    named = [s["effect"] for s in d.named_effects]
+    assert named[:2] == ["film_yield", "lubrication"], d.rounds
+    row = next(r for r in d.rounds[1] if r["effect"] == "lubrication")
+    assert row["decision"].startswith("named (refitted"), d.rounds[1]
+    assert d.gap_after < 1.25 * d.noise
