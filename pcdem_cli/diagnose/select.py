@@ -59,13 +59,14 @@ def bic(cost: float, n: int, k: int) -> float:
     return n * math.log(2.0 * cost / n) + k * math.log(n)
 
 
-def gap_to_explain(gap_heldout: float, noise: float, floor: float = MIN_GAP_OVER_NOISE) -> bool:
-    """The third rule: a held-out gap beyond ``floor`` × the noise (the level's floor)."""
-    return gap_heldout > floor * noise
+def gap_to_explain(gap_heldout: float, noise: float, floor: float | None = None) -> bool:
+    """The third rule: a held-out gap beyond ``floor`` × the noise (the level's floor; None:
+    the specimen level's, read when called)."""
+    return gap_heldout > (MIN_GAP_OVER_NOISE if floor is None else floor) * noise
 
 
 def decide(rows: list[dict], base_bic: float, base_gap_heldout: float, noise: float,
-           floor: float = MIN_GAP_OVER_NOISE):
+           floor: float | None = None):
     """Mark each candidate row with ``passes`` and ``decision``; return the named effect."""
     for row in rows:
         checks = {"bic": row["bic"] - base_bic < -MIN_BIC_DROP,
