@@ -16,24 +16,8 @@ import argparse
 
 import numpy as np
 
-from pcdem_cli.diagnose import disagreement as dis
-from pcdem_cli.diagnose.select import MIN_GAP_OVER_NOISE_CONTACT, gap
-from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
-
-HELD_OUT = (100.0, 50.0, 20.0)  # mm/min: the speeds the default split does not fit on
-
-
-def ratios(seeds: int, meniscus: float) -> np.ndarray:
-    clean = make_reference(ReferenceRecipe(surface_tension_N_per_m=meniscus, noise_fraction=0.0,
-                                           noise_floor_N=0.0))
-    out = []
-    for seed in range(seeds):
-        data = make_reference(ReferenceRecipe(surface_tension_N_per_m=meniscus, seed=seed))
-        noise = np.mean([dis.noise_sigma(c.force_N) / np.abs(c.force_N).max()
-                         for c in data.curves.values()])
-        held = gap([data.curves[s] for s in HELD_OUT], [clean.curves[s].force_N for s in HELD_OUT])
-        out.append(held / noise)
-    return np.array(out)
+from pcdem_cli.diagnose.select import MIN_GAP_OVER_NOISE_CONTACT
+from tests.diagnose.test_select import true_model_ratios
 
 
 def main() -> None:
@@ -41,7 +25,7 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, default=400)
     parser.add_argument("--meniscus", type=float, default=0.0, help="γ cos θ (N/m); 0: none")
     args = parser.parse_args()
-    r = ratios(args.seeds, args.meniscus)
+    r = true_model_ratios(args.seeds, args.meniscus)
     sd = r.std(ddof=1)
     print(f"true model's held-out gap / noise over {r.size} seeds: mean {r.mean():.3f}, "
           f"s.d. {sd:.3f}, min {r.min():.3f}, max {r.max():.3f}, 99th percentile "

@@ -238,9 +238,10 @@ def _guard(split: _Split, current: JointFit, patched: JointFit, second: str, poo
     for first, to_pair in back.items():
         fit, _, held = forms[first]
         if held <= bounds[first] * with_second:
-            patched = _pair_from_form(patched, fit, to_pair(fit.effects[RICHER[first][0]]),
-                                      curves, split.setup)
-    with_second = split.gaps(split.model(patched))[1]
+            refit = _pair_from_form(patched, fit, to_pair(fit.effects[RICHER[first][0]]),
+                                    curves, split.setup)
+            if refit is not patched:
+                patched, with_second = refit, split.gaps(split.model(refit))[1]
     best = None
     for first, (fit, model, held) in forms.items():
         if held <= bounds[first] * with_second and (best is None or held < best[3]):

@@ -44,18 +44,29 @@ def test_each_level_judges_the_gap_to_explain_against_its_own_floor():
                   MIN_GAP_OVER_NOISE_CONTACT) == "lubrication"
 
 
-def test_the_contact_floor_is_above_what_the_noise_alone_gives_the_true_model():
-    """The reference scored against itself without noise, on the default held-out speeds,
-    over the noise the diagnosis estimates: within the noise's spread of 1 (0.98 ± 0.04 over
-    400 seeds, benchmarks/noise_floor.py), never at the floor."""
-    clean = make_reference(ReferenceRecipe(noise_fraction=0.0, noise_floor_N=0.0))
-    held = (100.0, 50.0, 20.0)
-    ratios = []
-    for seed in range(20):
-        data = make_reference(ReferenceRecipe(seed=seed))
+#: the speeds the default split holds out (mm/min)
+HELD_OUT = (100.0, 50.0, 20.0)
+
+
+def true_model_ratios(seeds: int, meniscus: float = 0.0) -> np.ndarray:
+    """The reference (with ``meniscus``, γ cos θ in N/m) scored against itself without noise
+    on the held-out speeds, over the noise the diagnosis estimates, for noise seeds 0 to
+    ``seeds`` - 1 (also benchmarks/noise_floor.py's)."""
+    clean = make_reference(ReferenceRecipe(surface_tension_N_per_m=meniscus, noise_fraction=0.0,
+                                           noise_floor_N=0.0))
+    out = []
+    for seed in range(seeds):
+        data = make_reference(ReferenceRecipe(surface_tension_N_per_m=meniscus, seed=seed))
         noise = np.mean([dis.noise_sigma(c.force_N) / np.abs(c.force_N).max()
                          for c in data.curves.values()])
-        ratios.append(gap([data.curves[s] for s in held],
-                          [clean.curves[s].force_N for s in held]) / noise)
+        out.append(gap([data.curves[s] for s in HELD_OUT],
+                       [clean.curves[s].force_N for s in HELD_OUT]) / noise)
+    return np.array(out)
+
+
+def test_the_contact_floor_is_above_what_the_noise_alone_gives_the_true_model():
+    """The true model's held-out gap over the estimated noise: within the noise's spread of 1
+    (0.98 ± 0.04 over 400 seeds, benchmarks/noise_floor.py), never at the floor."""
+    ratios = true_model_ratios(20)
     assert 0.85 < np.mean(ratios) < 1.1
     assert max(ratios) < MIN_GAP_OVER_NOISE_CONTACT - 0.05
