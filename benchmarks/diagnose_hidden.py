@@ -80,6 +80,7 @@ def run_case(label, data, starts, workers=None, candidates=None, setup=TwoSphere
                                  if k not in setup.held_fields)
                        for fields in d.final.effects.values())
     names = " → ".join(s["effect"] + (" (guard)" if "guard" in s else "")
+                       + "".join(f" (drops {n['effect']})" for n in s.get("dropped", []))
                        for s in d.named_effects) or "none"
     r2 = f"{min(d.r2['no effect'].values()):.3f} → {min(d.r2['final'].values()):.3f}"
     print(f"| {label} | {names} | {d.gap_before:.4f} → {d.gap_after:.4f} | {d.noise:.4f} "

@@ -99,7 +99,8 @@ def _step_rows(d: Diagnosis) -> list[dict]:
              "gap_heldout_before": r["gap_heldout_before"],
              "gap_heldout_after": r["gap_heldout_after"], "delta_bic": r["delta_bic"],
              "misses_after": " | ".join(r["misses_after"]) or "nowhere beyond the noise",
-             "guard": r.get("guard", "")}
+             "guard": r.get("guard", ""),
+             "dropped": " | ".join(map(dropped_text, r.get("dropped", [])))}
             for k, r in enumerate(d.named_effects)]
 
 
@@ -217,6 +218,12 @@ def report(d: Diagnosis, data_label: str) -> str:
     return "\n".join(lines)
 
 
+def dropped_text(note: dict) -> str:
+    """What the backward step dropped after a step was named (``shyshko._backward``)."""
+    return (f"{note['effect']} dropped, the model without it refitted leaving the held-out gap "
+            f"at {note['gap_heldout_without']:.4f} (with it {note['gap_heldout_with']:.4f})")
+
+
 def sequence_lines(d: Diagnosis) -> list[str]:
     """The forward selection in words: each named effect, what it closed, what is left."""
     lines = []
@@ -224,10 +231,12 @@ def sequence_lines(d: Diagnosis) -> list[str]:
         values = ", ".join(f"{n} = {v:.3g}" for n, v in step["params"].items())
         left = "; ".join(step["misses_after"]) or "nowhere beyond the noise"
         guard = f" Named by the patch guard: {step['guard']}." if "guard" in step else ""
+        dropped = "".join(f" The backward step: {dropped_text(note)}."
+                          for note in step.get("dropped", []))
         lines.append(f"{k}. **{step['effect']}** ({values}): held-out gap "
                      f"{step['gap_heldout_before']:.4f} → {step['gap_heldout_after']:.4f}, fit "
                      f"gap {step['gap_fit_before']:.4f} → {step['gap_fit_after']:.4f}, ΔBIC "
-                     f"{step['delta_bic']:.0f}.{guard} Still missed after it: {left}.")
+                     f"{step['delta_bic']:.0f}.{guard}{dropped} Still missed after it: {left}.")
     last = d.rounds[-1] if d.rounds else []
     why = ("nothing was left to try" if not last else
            "no remaining candidate passes the held-out rule ("

@@ -50,6 +50,7 @@ from .select import (
     MAX_HELDOUT_RATIO,
     MIN_GAP_OVER_NOISE_CONTACT,
     SAME_GAP,
+    TIE,
     bic,
     decide,
     gap,
@@ -269,6 +270,35 @@ def _refitted(row: dict, pair: JointFit, model, split: _Split) -> dict:
     return row
 
 
+def _backward(split: _Split, current: JointFit, steps: list) -> JointFit:
+    """The backward step, after ``steps[-1]`` is named: each effect named before it is
+    refitted out (the model without it, fitted from the current optimum) and dropped if the
+    held-out gap without it is within ``select.TIE`` of the gap with it, a term the later
+    effect has made of nothing. The last step records what it dropped.
+
+    A tie, not the naming rule run backwards: an effect that still explains some of the gap,
+    if less than the rule asks of a new one, stays (measured: the Herschel-Bulkley film beside
+    a hidden power-law film explains 8.6 %, and dropping it leaves the model further from the
+    truth)."""
+    curves = [split.data.curves[s] for s in split.fit_s]
+    for step in list(steps[:-1]):
+        effect = step["effect"]
+        if effect not in current.effects or len(current.effects) < 2:
+            continue
+        reduced = without(current, effect)
+        reduced = fit_effects(reduced.candidates, reduced.effects, [current.burger], curves,
+                              split.setup)
+        held_without = split.gaps(split.model(reduced))[1]
+        held_with = split.gaps(split.model(current))[1]
+        if held_without <= (1.0 + TIE) * held_with:
+            steps.remove(step)
+            steps[-1].setdefault("dropped", []).append(
+                {"effect": effect, "gap_heldout_without": held_without,
+                 "gap_heldout_with": held_with})
+            current = reduced
+    return current
+
+
 def _guarded_step(step: dict, first: str, richer_fit: JointFit, model, current: JointFit,
                   second: str, held: float, with_second: float, split: _Split) -> dict:
     """The named step of ``first`` rewritten as its richer form's, with the guard's note. Its
@@ -353,6 +383,7 @@ def _diagnose(data, fit_speeds, starts, seed, setup, progress, candidates, pool)
             misses = dis.describe(dis.disagreement_map(data.curves, model))
             steps.append(named_step(row, misses))
             left = [c for c in left if c.effect != named]
+            current = _backward(split, current, steps)
         left = [c for c in left if not redundant(c.effect, [st["effect"] for st in steps])]
     models["final"] = split.model(current)
     r2["final"] = _r2(data, models["final"])

@@ -8,9 +8,12 @@ the parallel fits."""
 import numpy as np
 import pytest
 
+from pcdem_cli.calibrate.shyshko import TABLE2
 from pcdem_cli.calibrate.two_sphere_setup import TwoSphereSetup
 from pcdem_cli.diagnose.candidates import TWO_SPHERE, two_sphere_candidates
-from pcdem_cli.diagnose.shyshko import diagnose_shyshko
+from pcdem_cli.diagnose.select import TIE
+from pcdem_cli.diagnose.shyshko import _backward, _Split, choose_speeds, diagnose_shyshko
+from pcdem_cli.diagnose.two_sphere_fit import fit_effects
 from pcdem_cli.laws.effects import registry as effect_registry
 from pcdem_cli.synth.shyshko_reference import ReferenceRecipe, make_reference
 from pcdem_cli.synth.two_sphere_model import ModelRecipe, make_model_data
@@ -161,6 +164,56 @@ def test_the_guard_stops_a_second_effect_that_patches_the_first_ones_shape():
     assert step["effect"] == "herschel_bulkley" and "only patched" in step["guard"], d.rounds
     assert step["params"]["flow_index"] == pytest.approx(n, abs=0.05)
     assert any(r["decision"].startswith("not named: ") for r in d.rounds[1]), d.rounds
+
+
+def _backward_on(data, order: list[str], values: dict) -> tuple[list[dict], dict]:
+    """The backward step after ``order[-1]`` was named: the law and ``order``'s effects fitted
+    from ``values`` (one start, Table 2), the steps left and the model's effects."""
+    setup = TwoSphereSetup()
+    fit_s, held_s = choose_speeds(data, None)
+    by_name = {c.effect: c for c in two_sphere_candidates(order, setup)}
+    fit = fit_effects(tuple(by_name[e] for e in order), values, [TABLE2],
+                      [data.curves[s] for s in fit_s], setup)
+    steps = [{"effect": e} for e in order]
+    return steps, _backward(_Split(data, fit_s, held_s, setup), fit, steps).effects
+
+
+def test_the_backward_step_drops_an_effect_the_later_one_made_of_nothing(reference):
+    """A hidden yield film, with a vestigial paste yield named before it (the rupture
+    mapping's row before the step): without it the held-out gap is the same, so it goes, and
+    the last step says so."""
+    data = make_model_data(ModelRecipe(effects={"film_yield": HIDDEN["film_yield"]}, seed=3),
+                           reference)
+    steps, effects = _backward_on(data, ["paste_yield", "film_yield"],
+                                  {"paste_yield": {"yield_base_N_per_m3": 3.0},
+                                   "film_yield": HIDDEN["film_yield"]})
+    assert list(effects) == ["film_yield"]
+    assert [s["effect"] for s in steps] == ["film_yield"]
+    (note,) = steps[0]["dropped"]
+    assert note["effect"] == "paste_yield"
+    assert note["gap_heldout_without"] <= (1.0 + TIE) * note["gap_heldout_with"]
+    assert effects["film_yield"]["yield_stress_Pa"] == pytest.approx(0.3, rel=0.1)
+
+
+def test_the_backward_step_keeps_two_effects_that_are_both_there(reference):
+    hidden = {e: HIDDEN[e] for e in ("lubrication", "capillary")}
+    steps, effects = _backward_on(make_model_data(ModelRecipe(effects=hidden, seed=5),
+                                                  reference), list(hidden), hidden)
+    assert list(effects) == list(hidden)
+    assert [s["effect"] for s in steps] == list(hidden) and "dropped" not in steps[-1]
+
+
+@pytest.mark.slow  # about 25 s
+def test_on_the_rupture_mapping_a_hidden_yield_film_is_named_alone(reference):
+    """The forward selection names the paste's yield first here, then the yield film, which
+    leaves the paste's yield at 3.5 N/m³ (230 alone): the backward step drops it."""
+    data = make_model_data(ModelRecipe(effects={"film_yield": HIDDEN["film_yield"]}, seed=3),
+                           reference, RUPTURE)
+    d = diagnose_shyshko(data, starts=INDEPENDENT_STARTS, setup=RUPTURE)
+    assert [s["effect"] for s in d.named_effects] == ["film_yield"], d.rounds
+    assert d.named_effects[0]["dropped"][0]["effect"] == "paste_yield"
+    assert d.final.effects["film_yield"]["yield_stress_Pa"] == pytest.approx(0.3, rel=0.1)
+    assert d.gap_after < 1.2 * d.noise
 
 
 def test_the_candidates_fitted_in_parallel_give_the_same_result_bit_for_bit(reference):
