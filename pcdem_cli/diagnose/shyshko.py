@@ -155,15 +155,11 @@ def _round(split: _Split, current: JointFit, cands, noise: float, pool=None):
     from there (the candidate's values dropped), so a candidate cannot win by having found a
     better optimum of the law it shares rather than by its own term; if that refit is better,
     it becomes the current model and the candidates are fitted from it and judged again (at
-    most ``POLISH_ROUNDS`` times), each keeping the better of its fits: a lower optimum of the
-    current model can be a worse start for a candidate (measured: the law alone moved to its
-    Maxwell spring's bound, the squeeze film's fit from there ended at 0.0392, from the first
-    optimum at 0.0250).
+    most ``POLISH_ROUNDS`` times).
     """
     curves = [split.data.curves[s] for s in split.fit_s]
-    fits: dict[str, JointFit] = {}
     for attempt in range(POLISH_ROUNDS):
-        fits = _better(fits, _fit_all(cands, current, curves, split.setup, pool))
+        fits = _fit_all(cands, current, curves, split.setup, pool)
         models = {e: split.model(f) for e, f in fits.items()}
         rows, named = _judge(split, current, cands, fits, models, noise)
         if attempt == POLISH_ROUNDS - 1:
@@ -176,12 +172,6 @@ def _round(split: _Split, current: JointFit, cands, noise: float, pool=None):
             break
         current = polished
     return rows, fits, models, named, current
-
-
-def _better(kept: dict[str, JointFit], new: dict[str, JointFit]) -> dict[str, JointFit]:
-    """Each candidate's fit of lower cost, the one kept or the new one (the same model from
-    another start)."""
-    return {e: kept[e] if e in kept and kept[e].cost <= f.cost else f for e, f in new.items()}
 
 
 def _judge(split: _Split, current: JointFit, cands, fits, models, noise: float):

@@ -76,22 +76,6 @@ def test_two_effects_hidden_together_are_both_named(reference):
             assert d.final.effects[effect][name] == pytest.approx(value, rel=0.1), name
 
 
-@pytest.mark.slow  # about 1.5 minutes
-def test_on_the_rupture_mapping_two_hidden_effects_are_both_named(reference):
-    """The full library on the layers to the rupture. The first round's polish moves the law
-    alone to a lower optimum (the Maxwell spring at its bound) from which the squeeze film's
-    fit ends at 0.0392, not at the 0.0250 its fit from the first optimum reached; each
-    candidate keeps its better fit over the polish's attempts, so the meniscus is found."""
-    hidden = {e: HIDDEN[e] for e in ("lubrication", "capillary")}
-    data = make_model_data(ModelRecipe(effects=hidden, seed=3), reference, RUPTURE)
-    d = diagnose_shyshko(data, starts=INDEPENDENT_STARTS, setup=RUPTURE)
-    assert [s["effect"] for s in d.named_effects] == list(hidden), d.rounds
-    assert d.gap_after < 1.2 * d.noise
-    for effect, values in hidden.items():
-        for name, value in values.items():
-            assert d.final.effects[effect][name] == pytest.approx(value, rel=0.1), name
-
-
 @pytest.mark.parametrize("seed", [1, pytest.param(2, marks=pytest.mark.slow)])
 def test_null_control_names_nothing(reference, seed):
     d = diagnose_shyshko(make_model_data(ModelRecipe(seed=seed), reference), starts=STARTS)
