@@ -61,7 +61,8 @@ def _with_effects(cal: Calibration) -> dict:
     w = cal.with_effects
     if w is None:
         return {}
-    return {"effects_file": w.source, "effects": w.effects, "burger_with_effects": w.burger,
+    return {"effects_file": w.source, "effects": w.effects, "effects_refitted": w.refitted,
+            "burger_with_effects": w.burger,
             "r2_with_effects": {f"{s:g}": v for s, v in w.r2.items()}}
 
 
@@ -211,6 +212,8 @@ def _effects_lines(cal: Calibration) -> list[str]:
     values = "; ".join(f"{e}: " + ", ".join(f"{k} = {v:.4g}" for k, v in f.items())
                        for e, f in w.effects.items())
     r2 = ", ".join(f"{s:g}: {v:.3f}" for s, v in w.r2.items())
-    return ["", f"**With the named effects** ({w.source}), fitted with the law on "
+    how = ("fitted with the law" if w.refitted else
+           "held at the file's values, the law refitted with them")
+    return ["", f"**With the named effects** ({w.source}), {how} on "
             f"{cal.fit_speed:g} mm/min: {values}. R² {r2} (column r2_with_effects; lowest "
             f"{min(w.r2.values()):.3f}).", ""]

@@ -23,12 +23,13 @@ TABLE2 = burger.Params().model_dump()  # the schema's defaults are Table 2
 
 @dataclass(frozen=True)
 class EffectsFit:
-    """The law fitted together with named effects (``pcdem calibrate shyshko --effects``)."""
-    effects: dict[str, dict]  # effect -> its fitted Params fields
+    """The law refitted with named effects (``pcdem calibrate shyshko --effects``)."""
+    effects: dict[str, dict]  # effect -> its Params fields (held, or fitted: ``refitted``)
     burger: dict[str, float]
     model: dict[float, np.ndarray]  # force at every measured sample
     r2: dict[float, float]
     source: str  # the effects file
+    refitted: bool = False  # the effects fitted with the law (else held at the file's values)
 
 
 @dataclass(frozen=True)

@@ -29,11 +29,15 @@ def shyshko(
     starts: int = typer.Option(16, "--starts", min=1, help="multi-start count"),
     seed: int = typer.Option(0, "--seed", help="seed of the start points"),
     effects: Path | None = typer.Option(
-        None, "--effects", help="effects to fit together with the law (the "
-        "diagnosed_contact.yaml of 'pcdem diagnose shyshko'); reported beside the law alone"),
+        None, "--effects", help="effects to calibrate the law with (the "
+        "diagnosed_contact.yaml of 'pcdem diagnose shyshko'), held at the file's values; "
+        "reported beside the law alone"),
+    refit_effects: bool = typer.Option(
+        False, "--refit-effects", help="with --effects: fit the effects too, on the one "
+        "speed (which does not pin a film's yield against its viscosity: docs/calibration.md)"),
 ) -> None:
     """Fit the Burger law at one speed, predict the others, write the report to --out; with
-    --effects, also the law and the named effects fitted together."""
+    --effects, also the law refitted with the named effects."""
     from ..calibrate.outputs import write_calibration
     from ..calibrate.shyshko import calibrate_shyshko
     from ..calibrate.two_sphere_setup import TwoSphereSetup, two_sphere_layers
@@ -59,7 +63,7 @@ def shyshko(
         from ..diagnose.effects_calibration import calibrate_with_effects
 
         typer.echo(f"fitting the law with {' + '.join(named)} at {fit_speed:g} mm/min...")
-        cal = calibrate_with_effects(cal, named, burger_start, str(effects))
+        cal = calibrate_with_effects(cal, named, burger_start, str(effects), refit_effects)
     write_calibration(cal, out, label)
     for speed in measured.speeds():
         role = "fit" if speed == fit_speed else "predicted"

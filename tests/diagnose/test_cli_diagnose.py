@@ -71,16 +71,46 @@ def test_calibration_with_the_diagnosed_effects_fits_them_with_the_law(diagnosed
     result = runner.invoke(cli.app, [
         "calibrate", "shyshko", "--data", str(out.parent / "data"), "--out",
         str(out.parent / "cal"), "--starts", "2", "--effects",
-        str(out / "diagnosed_contact.yaml")])  # fmt: skip
+        str(out / "diagnosed_contact.yaml"), "--refit-effects"])  # fmt: skip
     assert result.exit_code == 0, result.output
     summary = json.loads((out.parent / "cal" / "calibration.json").read_text())
-    assert set(summary["effects"]) == {"capillary"}
+    assert set(summary["effects"]) == {"capillary"} and summary["effects_refitted"]
     gamma = summary["effects"]["capillary"]["surface_tension_N_per_m"]
     assert gamma == pytest.approx(1e-3, rel=0.1)  # the hidden value, fitted at 200 mm/min
     for speed, r2 in summary["r2_with_effects"].items():
         assert r2 > summary["r2"][speed], speed  # the law alone misses the pull
     assert "r2_with_effects" in (out.parent / "cal" / "r2.csv").read_text()
     assert "With the named effects" in (out.parent / "cal" / "report.md").read_text()
+
+
+#: the diagnosis of the shipped reference on 200 + 10 mm/min (docs/paper/two_sphere/diagnosis),
+#: to three figures
+REFERENCE_DIAGNOSIS = """contact:
+  burger: {alpha: 1.0e-10, beta: 1.02, psi: 0.699, kelvin_stiffness_base_N_per_m4: 9.77e7,
+           kelvin_viscosity_base_N_s_per_m4: 2.67e7, maxwell_stiffness_base_N_per_m4: 8.20e11,
+           maxwell_viscosity_base_N_s_per_m4: 1.15e7}
+  effects:
+    lubrication: {viscosity_Pa_s: 2.55, min_gap_m: 3.86e-5}
+    film_yield: {yield_stress_Pa: 31.5, yield_displacement_m: 4.62e-6}
+"""
+
+
+def test_the_law_calibrated_with_the_diagnosed_films_held_predicts_the_slow_speeds(tmp_path):
+    """The films as the diagnosis fitted them on 200 + 10 mm/min, the law refitted on 200
+    alone: every speed at R² ≥ 0.95. Fitted too on the one speed (``--refit-effects``), from
+    these values the films move to another valley of the same speed's cost, which predicts
+    10 mm/min at R² 0.71 (measured): one speed does not pin the yield against the viscosity."""
+    path = tmp_path / "effects.yaml"
+    path.write_text(REFERENCE_DIAGNOSIS)
+    held = tmp_path / "held"
+    result = CliRunner().invoke(cli.app, ["calibrate", "shyshko", "--effects", str(path),
+                                          "--out", str(held)])
+    assert result.exit_code == 0, result.output
+    summary = json.loads((held / "calibration.json").read_text())
+    assert not summary["effects_refitted"]
+    assert summary["effects"]["film_yield"]["yield_stress_Pa"] == 31.5
+    assert min(summary["r2_with_effects"].values()) >= 0.95, summary["r2_with_effects"]
+    assert "held at the file's values" in (held / "report.md").read_text()
 
 
 def _effects_file(tmp_path, text):
