@@ -1,5 +1,5 @@
-"""The two-sphere calibration with named effects: the Burger law and the effects a diagnosis
-named, fitted together on the calibration's fit speed (``pcdem calibrate shyshko --effects``).
+"""The two-sphere calibration with named effects: the Burger law refitted on the calibration's
+fit speed with the effects a diagnosis named (``pcdem calibrate shyshko --effects``).
 
 By default the effects are held at the file's values (the diagnosis fitted them on two speeds
 or more) and the law is refitted with them on the fit speed, as the paper calibrates the law
@@ -27,7 +27,7 @@ def calibrate_with_effects(cal: Calibration, effects: dict[str, dict], burger: d
     """``cal`` with ``with_effects``: the law refitted on ``cal.fit_speed`` with ``effects``
     held (or fitted too: ``refit_effects``)."""
     cands = tuple(holding(TWO_SPHERE[name], cal.setup) for name in effects)
-    if not refit_effects:  # the file's values, what the setup holds as the fitted fit holds it
+    if not refit_effects:  # the file's values; what the setup holds (a bridge volume) wins
         cands = tuple(dataclasses.replace(c, fitted=(), fixed={
             **{k: v for k, v in effects[c.effect].items() if v is not None}, **c.fixed})
             for c in cands)

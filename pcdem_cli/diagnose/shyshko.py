@@ -7,7 +7,8 @@
    speeds, and score it on the held-out speeds (``select``). Name the winner, add it to the
    model, map the residual again, and try the remaining candidates on what is left; stop when
    none passes. The richer forms (the Herschel-Bulkley film) are tried only when no simple
-   candidate passes (``_groups``).
+   candidate passes (``_groups``). After each naming, an earlier effect the new one made of
+   nothing is dropped (``_backward``).
 3. The patch guard: before a second effect is named, each effect named so far that has a
    richer form (``candidates.RICHER``: its shape parameters freed, e.g. the squeeze film as a
    Herschel-Bulkley film) is refitted in that form in its place. If the richer form explains

@@ -103,6 +103,7 @@ numerics:
     policy: auto
     stiffness_N_per_m: null
     max_core_overlap_fraction: 0.01
+    settling_overlap_fraction: null
   deposition_damping: 0.1
   output:
     snapshot_interval_s: 5.0
