@@ -282,21 +282,21 @@ def _backward(split: _Split, current: JointFit, steps: list) -> JointFit:
     a hidden power-law film explains 8.6 %, and dropping it leaves the model further from the
     truth)."""
     curves = [split.data.curves[s] for s in split.fit_s]
+    held_with = split.gaps(split.model(current))[1]
     for step in list(steps[:-1]):
         effect = step["effect"]
-        if effect not in current.effects or len(current.effects) < 2:
+        if effect not in current.effects:
             continue
         reduced = without(current, effect)
         reduced = fit_effects(reduced.candidates, reduced.effects, [current.burger], curves,
                               split.setup)
         held_without = split.gaps(split.model(reduced))[1]
-        held_with = split.gaps(split.model(current))[1]
         if held_without <= (1.0 + TIE) * held_with:
             steps.remove(step)
             steps[-1].setdefault("dropped", []).append(
                 {"effect": effect, "gap_heldout_without": held_without,
                  "gap_heldout_with": held_with})
-            current = reduced
+            current, held_with = reduced, held_without
     return current
 
 
