@@ -74,5 +74,7 @@ def _steps(root: Path, data: str | None, starts: TwoSphereStarts) -> None:
         if diagnosis["named_effects"]:  # none named: the law alone is all there is to fit
             effects = root / DIAGNOSIS / "diagnosed_contact.yaml"
             named, burger_start = read_effects(effects)
-            cal = calibrate_with_effects(cal, named, burger_start, str(effects))
+            # named relative to the paper's folder, as its other outputs are
+            label = f"{root.name}/{DIAGNOSIS}/{effects.name}"
+            cal = calibrate_with_effects(cal, named, burger_start, label)
         write_calibration(cal, root / WITH_EFFECTS, label)

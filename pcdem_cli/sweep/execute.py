@@ -52,6 +52,10 @@ class Task:
     threads: int = 1  # Numba threads of the specimen (the results do not depend on them)
     pores: bool = False  # also its pores (pores.json), for a sweep's pores metrics
     pores_extras: tuple[bool, bool] = (False, False)  # and its whole section, its pore sizes
+    # the config as the specimen's summary names it: relative to the sweep's or the paper's
+    # folder, so a folder moved or committed elsewhere names its own file (None: the absolute
+    # path of the variant's config)
+    config_label: str | None = None
 
     @property
     def folder(self) -> Path:
@@ -63,7 +67,7 @@ class Task:
 
     def submit(self, executor):
         return executor.submit(run_task, self.config, self.seed, str(self.variant_dir),
-                               self.threads, self.pores, self.pores_extras)
+                               self.threads, self.pores, self.pores_extras, self.config_label)
 
 
 def specimen_status(variant_dir: Path, seed: int) -> str:
@@ -79,7 +83,8 @@ def read_error(variant_dir: Path, seed: int) -> str:
 
 
 def run_task(config: dict, seed: int, variant_dir: str, threads: int = 1,
-             pores: bool = False, pores_extras: tuple[bool, bool] = (False, False)) -> str:
+             pores: bool = False, pores_extras: tuple[bool, bool] = (False, False),
+             config_label: str | None = None) -> str:
     """Worker side: one specimen on ``threads`` Numba threads (one unless the task takes
     several slots), then its pores if asked (``pores_extras``: the whole section's flow, the
     pore sizes). A failed run is recorded, not raised."""
@@ -89,8 +94,8 @@ def run_task(config: dict, seed: int, variant_dir: str, threads: int = 1,
         shutil.rmtree(out)
 
     def work():
-        summary = run_specimen(MixConfig.model_validate(config), seed, out,
-                               str(Path(variant_dir) / CONFIG_FILE))
+        label = config_label or str(Path(variant_dir) / CONFIG_FILE)
+        summary = run_specimen(MixConfig.model_validate(config), seed, out, label)
         if pores:
             section, sizes = pores_extras
             pores_record(out, summary["final_porosity"], section=section, sizes=sizes)

@@ -105,6 +105,19 @@ def test_every_section_and_the_json_keys(paper):
         assert f"figures/{figure}" in report
 
 
+def test_the_folder_names_its_own_files_relative_to_itself(paper):
+    """A paper folder moved or committed elsewhere still names its files: no output carries
+    the folder's absolute path."""
+    out, _, _ = paper
+    for mix in MIXES:
+        for summary in (out / "mixes" / mix.key / "summary.json",
+                        out / "mixes" / mix.key / "specimens" / "seed_1" / "summary.json"):
+            assert json.loads(summary.read_text(encoding="utf-8"))["config"] \
+                == f"mixes/{mix.key}/config.yaml"
+    texts = [p for p in out.rglob("*") if p.suffix in {".json", ".md", ".yaml", ".csv"}]
+    assert texts and not [p for p in texts if str(out.resolve()) in p.read_text("utf-8")]
+
+
 def test_a_rerun_runs_nothing_and_writes_the_same_verdicts(paper, tiny_configs,
                                                            thin_two_sphere):
     out, _, _ = paper

@@ -92,7 +92,10 @@ def test_variant_folders_are_run_folders_named_by_their_config_hash(swept):
     done = out / VARIANTS / listing["variants"][0]["variant"]
     for name in ("run.h5", "summary.json", "curves.csv", "report.md", "stress_strain.png"):
         assert (done / name).is_file(), name
-    assert json.loads((done / "summary.json").read_text())["seeds"] == [1, 2]
+    summary = json.loads((done / "summary.json").read_text())
+    assert summary["seeds"] == [1, 2]
+    # named relative to the sweep's folder, which can then be moved or shared
+    assert summary["config"] == f"{VARIANTS}/{done.name}/config.yaml"
 
 
 def test_aggregated_table_is_the_mean_and_sd_over_seeds(swept):
