@@ -82,15 +82,30 @@ class FitResult:
     at_bound: tuple[str, ...]  # parameters that ended on a bound (poorly determined)
 
 
+#: the Latin hypercube of the calibration's default 16 starts (``start`` and 15 more); a
+#: longer multi-start adds whole hypercubes of the next seeds after it
+BLOCK = 15
+
+
 def start_points(start: dict, starts: int, seed: int = 0) -> list[np.ndarray]:
     """``start`` (clipped into the bounds) and a seeded Latin hypercube of ``starts`` − 1
-    more: the multi-start of every Burger fit."""
+    more: the multi-start of every Burger fit.
+
+    Beyond ``BLOCK`` + 1 starts the set is nested: the first ``BLOCK`` + 1 are the default's,
+    followed by hypercubes of ``BLOCK`` points of seeds ``seed`` + 1, + 2, ... (the last one
+    cut), so more starts never find a worse optimum than fewer. Fewer starts are a hypercube
+    of their own count, as before (one of 4 is not part of one of 16)."""
     first = np.clip(to_vector(start), LOWER, UPPER)
     if starts <= 1:  # scipy's scale refuses an empty sample
         return [first]
-    spread = qmc.scale(qmc.LatinHypercube(len(NAMES), seed=seed).random(starts - 1),
-                       LOWER, UPPER)
-    return [first, *spread]
+    more = starts - 1
+    if more <= BLOCK:
+        unit = qmc.LatinHypercube(len(NAMES), seed=seed).random(more)
+    else:
+        blocks = -(-more // BLOCK)
+        unit = np.vstack([qmc.LatinHypercube(len(NAMES), seed=seed + b).random(BLOCK)
+                          for b in range(blocks)])[:more]
+    return [first, *qmc.scale(unit, LOWER, UPPER)]
 
 
 def fit_curve(

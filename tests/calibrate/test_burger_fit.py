@@ -98,3 +98,23 @@ def test_one_start_is_the_given_start_alone():
     assert len(points) == 1
     np.testing.assert_allclose(points[0], to_vector(TABLE2))
     assert len(start_points(TABLE2, 4)) == 4
+
+
+def test_more_starts_than_the_default_extend_its_set():
+    """Nested beyond the default 16: a longer multi-start keeps every start of a shorter one,
+    so its best cost cannot be worse; up to 16 the points are the hypercube of their count."""
+    from scipy.stats import qmc
+
+    from pcdem_cli.calibrate.burger_fit import BLOCK, LOWER, NAMES, UPPER, start_points
+
+    sixteen = np.array(start_points(TABLE2, BLOCK + 1, seed=3))
+    own = qmc.scale(qmc.LatinHypercube(len(NAMES), seed=3).random(BLOCK), LOWER, UPPER)
+    np.testing.assert_array_equal(sixteen[1:], own)
+    for shorter, longer in ((16, 20), (20, 32), (32, 48), (48, 97)):
+        a = np.array(start_points(TABLE2, shorter, seed=3))
+        b = np.array(start_points(TABLE2, longer, seed=3))
+        assert len(b) == longer
+        np.testing.assert_array_equal(b[:shorter], a)
+    wide = np.array(start_points(TABLE2, 97, seed=3))[1:]
+    assert np.all(wide >= LOWER) and np.all(wide <= UPPER)
+    assert len(np.unique(wide, axis=0)) == 96  # each added hypercube is a new one
