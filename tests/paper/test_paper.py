@@ -114,6 +114,12 @@ def test_the_folder_names_its_own_files_relative_to_itself(paper):
                         out / "mixes" / mix.key / "specimens" / "seed_1" / "summary.json"):
             assert json.loads(summary.read_text(encoding="utf-8"))["config"] \
                 == f"mixes/{mix.key}/config.yaml"
+    with_effects = json.loads((out / "two_sphere" / "calibration_with_effects"
+                               / "calibration.json").read_text(encoding="utf-8"))
+    assert with_effects["effects_file"] == "two_sphere/diagnosis/diagnosed_contact.yaml"
+    plain = json.loads((out / "two_sphere" / "calibration" / "calibration.json")
+                       .read_text(encoding="utf-8"))
+    assert with_effects["data"] == plain["data"]  # the data's label, not the effects file
     texts = [p for p in out.rglob("*") if p.suffix in {".json", ".md", ".yaml", ".csv"}]
     assert texts and not [p for p in texts if str(out.resolve()) in p.read_text("utf-8")]
 
