@@ -102,9 +102,8 @@ def start_points(start: dict, starts: int, seed: int = 0) -> list[np.ndarray]:
     if more <= BLOCK:
         unit = qmc.LatinHypercube(len(NAMES), seed=seed).random(more)
     else:
-        blocks = -(-more // BLOCK)
         unit = np.vstack([qmc.LatinHypercube(len(NAMES), seed=seed + b).random(BLOCK)
-                          for b in range(blocks)])[:more]
+                          for b in range(math.ceil(more / BLOCK))])[:more]
     return [first, *qmc.scale(unit, LOWER, UPPER)]
 
 

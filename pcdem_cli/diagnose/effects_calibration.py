@@ -11,7 +11,8 @@ fields and bounds those of the diagnosis (``candidates.TWO_SPHERE``). One speed 
 the split between a film's yield and its viscosity, so that fit lands in whichever valley its
 start leads to (measured on the shipped reference: from the law-alone optimum, or from the
 diagnosis's values to three figures, it predicts 10 mm/min at R² 0.71; from the same values
-to full precision at 0.986; held, at 0.982-0.988 from each of five starts; docs/calibration.md).
+to full precision at 0.986; held, every speed at 0.977-0.989 from each of five starts;
+docs/calibration.md).
 """
 
 import dataclasses

@@ -98,7 +98,7 @@ def all_tasks(out: Path, mixes: list[MixRun], data: str | None, starts: TwoSpher
     tasks = [(specimen_s[m.mix.key],
               Task(mix_dir(out, m).resolve(), m.config.model_dump(mode="json"), s,
                    threads=workers if m.mix.key in wide else 1, pores=True,
-                   config_label=f"{MIXES_DIR}/{m.mix.key}/{CONFIG_FILE}"))
+                   config_label=(mix_dir(out, m) / CONFIG_FILE).relative_to(out).as_posix()))
              for m in mixes for s in m.seeds]
     two = TwoSphereTask((out / TWO_SPHERE_DIR).resolve(), data, starts)
     tasks.append((two.cost_s(), two))

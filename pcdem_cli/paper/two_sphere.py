@@ -75,6 +75,6 @@ def _steps(root: Path, data: str | None, starts: TwoSphereStarts) -> None:
             effects = root / DIAGNOSIS / "diagnosed_contact.yaml"
             named, burger_start = read_effects(effects)
             # named relative to the paper's folder, as its other outputs are
-            source = f"{root.name}/{DIAGNOSIS}/{effects.name}"
+            source = effects.relative_to(root.parent).as_posix()
             cal = calibrate_with_effects(cal, named, burger_start, source)
         write_calibration(cal, root / WITH_EFFECTS, label)

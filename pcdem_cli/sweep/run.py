@@ -78,7 +78,7 @@ def run_sweep(spec_path: Path, out_dir: Path, workers: int, dask: str | None = N
     _prepare_folders(spec_path, spec, variants, out_dir)
     tasks = [Task(vdir / v.name, v.config.model_dump(mode="json"), s,
                   pores=needs_pores(spec.metrics), pores_extras=pores_extras(spec.metrics),
-                  config_label=f"{VARIANTS}/{v.name}/{CONFIG_FILE}")
+                  config_label=(vdir / v.name / CONFIG_FILE).relative_to(vdir.parent).as_posix())
              for v in variants for s in v.seeds(spec.seeds)
              if specimen_status(vdir / v.name, s) != DONE]
     total = len(variants) * spec.seeds
